@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages foldkit needs, only those that are missing.
+# Run as root (or with sudo available). Called by make deps / test / demo / bench.
+set -euo pipefail
+pkgs=(
+  g++ make git
+  libeigen3-dev      # dense/sparse linear algebra, sparse LDL^T
+  libcgal-dev        # Mesh_3 tetrahedralisation, convex_hull_3, AABB trees
+  libgmp-dev libmpfr-dev  # exact arithmetic CGAL links against
+  libgsl-dev         # least-squares polynomial fits (volume-fit)
+  libarpack2-dev     # shift-invert Lanczos eigen-solver (spangy)
+  zlib1g-dev         # compressed VTK XML arrays, gzip GIFTI, PNG
+  libcli11-dev       # command-line parsing for every tool
+  nlohmann-json3-dev # JSON results
+  libgtest-dev       # unit tests
+  libbenchmark-dev   # make bench
+  gnuplot-nox        # charts
+  python3-meshio     # tests only: proves our VTK files are readable by meshio
+)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "deps: installing ${missing[*]}" >&2
+SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
