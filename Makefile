@@ -22,7 +22,7 @@ LIBA     := $(BUILD)/libfoldkit.a
 TOOLS    := $(basename $(notdir $(wildcard tools/*.cpp)))
 BINS     := $(TOOLS:%=$(BUILD)/bin/%)
 UNIT_SRC := $(wildcard tests/unit/*.cpp)
-UNITS    := $(UNIT_SRC:tests/unit/%.cpp=$(BUILD)/tests/%)
+UNITS    := $(UNIT_SRC:tests/unit/%.cpp=$(BUILD)/unit/%)
 BENCH_SRC:= $(wildcard tests/bench/*.cpp)
 BENCHES  := $(BENCH_SRC:tests/bench/%.cpp=$(BUILD)/bench/%)
 
@@ -45,7 +45,7 @@ $(BUILD)/bin/%: $(BUILD)/tools/%.o $(BUILD)/lib/tool_main.o $(LIBA)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $< $(BUILD)/lib/tool_main.o $(LIBA) $(LDLIBS) -o $@
 
-$(BUILD)/tests/%: $(BUILD)/tests/unit/%.o $(LIBA)
+$(BUILD)/unit/%: $(BUILD)/tests/unit/%.o $(LIBA)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $< $(LIBA) -lgtest -lgtest_main -pthread $(LDLIBS) -o $@
 
@@ -83,4 +83,4 @@ format:
 clean:
 	rm -rf $(BUILD)
 
--include $(LIB_OBJ:.o=.d) $(BINS:$(BUILD)/bin/%=$(BUILD)/tools/%.d) $(UNITS:$(BUILD)/tests/%=$(BUILD)/tests/unit/%.d)
+-include $(LIB_OBJ:.o=.d) $(BINS:$(BUILD)/bin/%=$(BUILD)/tools/%.d) $(UNITS:$(BUILD)/unit/%=$(BUILD)/tests/unit/%.d) $(BUILD)/lib/tool_main.d

@@ -13,7 +13,7 @@ rm -rf "$logdir"; mkdir -p "$logdir"
 pass=0 fail=0 skip=0
 failed=()
 
-for t in "$root/$BUILD"/tests/*; do
+for t in "$root/$BUILD"/unit/*; do
   [ -x "$t" ] || continue
   name=$(basename "$t")
   log="$logdir/$name.log"

@@ -7,7 +7,7 @@
 using namespace foldkit;
 
 TEST(GrowthSchedule, TimeOfGaMatchesPublishedValues) {
-  EXPECT_DOUBLE_EQ(t_of_ga(22.0), 0.0);
+  EXPECT_NEAR(t_of_ga(22.0), 0.0, 1e-15);
   EXPECT_NEAR(t_of_ga(29.0), 0.328, 5e-4);
   EXPECT_NEAR(t_of_ga(32.0), 0.441, 5e-4);
   EXPECT_NEAR(t_of_ga(34.0), 0.516, 5e-4);

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# make bench: runs every Google Benchmark binary (5 repetitions, medians) and
+# every whole-pipeline timing script tests/bench/*.sh; writes JSON to
+# results/bench/ and prints the medians.
+set -u
+BUILD=${BUILD:-build}
+root=$(cd "$(dirname "$0")/../.." && pwd)
+export FOLDKIT_BIN="$root/$BUILD/bin" FOLDKIT_SHARED="${FOLDKIT_SHARED:-$root/../shared}"
+out="$root/results/bench"; mkdir -p "$out"
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+for b in "$root/$BUILD"/bench/*; do
+  [ -x "$b" ] || continue
+  name=$(basename "$b")
+  echo "== $name"
+  "$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+       --benchmark_out="$out/$name.json" --benchmark_out_format=json 2>&1 | grep -E 'median|^-|^Benchmark' 
+done
+for s in "$root"/tests/bench/*.sh; do
+  [ "$(basename "$s")" = run.sh ] && continue
+  [ -f "$s" ] || continue
+  echo "== $(basename "$s" .sh)"
+  bash "$s" "$out"
+done
