@@ -1,5 +1,6 @@
 #include "boundary.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 
