@@ -1,0 +1,62 @@
+# make demo: the built-in default brain, one thickness, 22 -> 34 GW in segments,
+# measured at every GA. States go to $(W) (large, not committed); tables,
+# charts and pictures to $(R).
+include pipelines/common.mk
+
+HI        ?= 2.48
+GA        ?= 22 24 26 28 29 30 32 34
+PICTURES  ?= 22 29 32 34
+W         ?= build/work/demo
+R         ?= results/demo
+PREP_OPTS ?=
+GROW_OPTS ?=
+SPANGY_OPTS ?= --eigenpairs 1500
+Q         := --quiet --force
+
+STATES   := $(GA:%=$(W)/state-GA%.vtu)
+SURFACES := $(GA:%=$(W)/surface-GA%.vtu)
+GIS      := $(GA:%=$(W)/gi-GA%.json)
+SPECTRA  := $(GA:%=$(W)/spangy-GA%.json)
+PNGS     := $(PICTURES:%=$(R)/surface-GA%.png)
+
+all: $(R)/table.md $(R)/volume_fit.json $(PNGS)
+	@cat $(R)/table.txt
+
+$(W)/state-GA$(firstword $(GA)).vtu: $(BIN)/mesh-prep
+	@mkdir -p $(@D)
+	@echo "[demo] mesh-prep: default brain at GA $(firstword $(GA))"
+	@$(BIN)/mesh-prep $(PREP_OPTS) $(Q) -o $@
+
+define grow_rule
+$(W)/state-GA$(2).vtu: $(W)/state-GA$(1).vtu $(BIN)/grow
+	@echo "[demo] grow $(1) -> $(2) GW (Hi $(HI) mm)"
+	@$(BIN)/grow $$< --to-ga $(2) --thickness-mm $(HI) $(GROW_OPTS) $(Q) -o $$@
+endef
+$(foreach p,$(call pairs,$(GA)),$(eval $(call grow_rule,$(word 1,$(subst :, ,$(p))),$(word 2,$(subst :, ,$(p))))))
+
+$(W)/surface-GA%.vtu: $(W)/state-GA%.vtu $(BIN)/surface-extract
+	@echo "[demo] surface-extract GA $*"
+	@$(BIN)/surface-extract $< $(Q) -o $@
+
+$(W)/gi-GA%.json: $(W)/surface-GA%.vtu $(BIN)/gi
+	@$(BIN)/gi $< $(Q) -o $@
+
+$(W)/spangy-GA%.json: $(W)/surface-GA%.vtu $(BIN)/spangy
+	@echo "[demo] spangy GA $*"
+	@$(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
+
+$(R)/surface-GA%.png: $(W)/surface-GA%.vtu $(BIN)/render
+	@mkdir -p $(@D)
+	@$(BIN)/render $< --view lateral $(Q) -o $@
+
+$(R)/volume_fit.json: $(SURFACES) $(BIN)/volume-fit
+	@mkdir -p $(@D)
+	@echo "[demo] volume-fit"
+	@$(BIN)/volume-fit $(SURFACES) --chart $(R)/volume.png $(Q) -o $@
+
+$(R)/table.md: $(SURFACES) $(GIS) $(SPECTRA) $(BIN)/study-table
+	@mkdir -p $(@D)
+	@$(BIN)/study-table $(foreach g,$(GA),$(HI),$(W)/surface-GA$(g).vtu,$(W)/gi-GA$(g).json,$(W)/spangy-GA$(g).json) \
+	  $(Q) --markdown $@ --csv $(R)/table.csv > $(R)/table.txt
+
+.PHONY: all

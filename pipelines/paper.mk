@@ -1,0 +1,80 @@
+# make paper: the study. Six initial thicknesses, states weekly 22 -> 40 GW,
+# surfaces zoomed by both BLL models, GI and SPANGY per state, the study's
+# table and figures in $(R). `make paper HI="2.48" GA="22 26 29"` narrows it;
+# `make -j2 paper` runs two thicknesses side by side; an interrupted run
+# resumes where it stopped (every file is written atomically).
+# Layout: $(W)/Hi<h>/GA<g>/{state.vtu, surface-wang.vtu, surface-tallinen.vtu,
+# gi.json, spangy.json, seconds.txt}.
+include pipelines/common.mk
+
+HI     ?= 0.74 1.48 1.98 2.48 2.98 5.96
+GA     ?= 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40
+VOL_HI ?= 1.48 1.98 2.48 2.98
+MORPHO_GA ?= 29 32 34 36 40
+W      ?= build/work/paper
+R      ?= results/paper
+Q      := --quiet --force
+SPANGY_OPTS ?= --eigenpairs 1500
+
+# Mesh resolution per thickness: surface spacing in model units (1 unit =
+# 59 mm). Why these values: results/paper/README.md.
+SPACING_DEFAULT ?= 0.03
+spacing = $(or $(SPACING_$(1)),$(SPACING_DEFAULT))
+
+define hi_rules
+$(W)/Hi$(1)/GA$(firstword $(GA))/state.vtu: $(BIN)/mesh-prep
+	@mkdir -p $$(@D)
+	@echo "[paper] Hi $(1): mesh-prep (surface spacing $(call spacing,$(1)))"
+	@/usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/mesh-prep --surface-spacing $(call spacing,$(1)) $(Q) -o $$@
+endef
+
+define grow_rule
+$(W)/Hi$(1)/GA$(3)/state.vtu: $(W)/Hi$(1)/GA$(2)/state.vtu $(BIN)/grow
+	@mkdir -p $$(@D)
+	@echo "[paper] Hi $(1): grow $(2) -> $(3) GW"
+	@/usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/grow $$< --to-ga $(3) --thickness-mm $(1) $(Q) -o $$@
+endef
+
+$(foreach h,$(HI),$(eval $(call hi_rules,$(h))))
+$(foreach h,$(HI),$(foreach p,$(call pairs,$(GA)),$(eval $(call grow_rule,$(h),$(word 1,$(subst :, ,$(p))),$(word 2,$(subst :, ,$(p)))))))
+
+%/surface-wang.vtu: %/state.vtu $(BIN)/surface-extract
+	@$(BIN)/surface-extract $< --bll-model wang $(Q) -o $@
+%/surface-tallinen.vtu: %/state.vtu $(BIN)/surface-extract
+	@$(BIN)/surface-extract $< --bll-model tallinen $(Q) -o $@
+%/gi.json: %/surface-wang.vtu $(BIN)/gi
+	@$(BIN)/gi $< $(Q) -o $@
+%/spangy.json: %/surface-wang.vtu $(BIN)/spangy
+	@echo "[paper] spangy $(*:$(W)/%=%)"
+	@$(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
+%/lateral.png: %/surface-wang.vtu $(BIN)/render
+	@$(BIN)/render $< --view lateral $(Q) -o $@
+
+dirs      := $(foreach h,$(HI),$(foreach g,$(GA),$(W)/Hi$(h)/GA$(g)))
+rows      := $(foreach h,$(HI),$(foreach g,$(GA),$(h),$(W)/Hi$(h)/GA$(g)/surface-wang.vtu,$(W)/Hi$(h)/GA$(g)/gi.json,$(W)/Hi$(h)/GA$(g)/spangy.json))
+measures  := $(foreach d,$(dirs),$(d)/gi.json $(d)/spangy.json)
+vol_wang  := $(foreach h,$(filter $(VOL_HI),$(HI)),$(foreach g,$(GA),$(W)/Hi$(h)/GA$(g)/surface-wang.vtu))
+vol_tall  := $(vol_wang:%-wang.vtu=%-tallinen.vtu)
+morpho    := $(foreach h,$(HI),$(foreach g,$(filter $(MORPHO_GA),$(GA)),$(W)/Hi$(h)/GA$(g)/lateral.png))
+
+all: $(R)/table.csv $(R)/folding_power.md $(R)/volume_fit.json $(R)/morphology.png $(R)/runtimes.csv
+	@cat $(R)/folding_power.md
+
+$(R)/table.csv $(R)/folding_power.md &: $(measures) $(BIN)/study-table
+	@mkdir -p $(R)
+	@$(BIN)/study-table $(rows) $(Q) --csv $(R)/table.csv --markdown $(R)/table.md --folding-table $(R)/folding_power.md > /dev/null
+
+$(R)/volume_fit.json: $(vol_wang) $(vol_tall) $(BIN)/volume-fit
+	@mkdir -p $(R)
+	@$(BIN)/volume-fit --set wang $(vol_wang) --set tallinen $(vol_tall) --chart $(R)/volume.png $(Q) -o $@
+
+$(R)/morphology.png: $(morpho) $(BIN)/montage
+	@mkdir -p $(R)
+	@$(BIN)/montage $(morpho) --columns $(words $(filter $(MORPHO_GA),$(GA))) $(Q) -o $@
+
+$(R)/runtimes.csv: $(foreach d,$(dirs),$(d)/state.vtu)
+	@mkdir -p $(R)
+	@{ echo "Hi_mm,GA,seconds"; for h in $(HI); do for g in $(GA); do \
+	   echo "$$h,$$g,$$(cat $(W)/Hi$$h/GA$$g/seconds.txt)"; done; done; } > $@.tmp && mv $@.tmp $@
+
+.PHONY: all

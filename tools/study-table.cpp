@@ -1,0 +1,58 @@
+// study-table: gathers per-state measurements into the pipelines' tables.
+#include "atomic_file.hpp"
+#include "cli.hpp"
+#include "error.hpp"
+#include "study_table.hpp"
+
+#include <iostream>
+#include <sstream>
+
+namespace {
+std::vector<std::string> g_rows;
+std::string g_csv, g_markdown, g_folding;
+}  // namespace
+
+namespace foldkit::cli {
+
+ToolSpec spec() {
+  return {"study-table", "collect volume, BLL, GI and band powers of many states into tables",
+          "Each ROW is HI_MM,SURFACE,GI_JSON,SPANGY_JSON: the initial thickness in mm, the\n"
+          "surface written by surface-extract (GA, volume_ml and bll_mm are read from its\n"
+          "field data), and the outputs of gi and spangy for it. Prints a text table on\n"
+          "stdout; --csv, --markdown and --folding-table write files."};
+}
+
+void usage(CLI::App& app) {
+  app.add_option("rows", g_rows, "HI_MM,SURFACE,GI_JSON,SPANGY_JSON per state")->required();
+  app.add_option("--csv", g_csv, "write all columns as CSV");
+  app.add_option("--markdown", g_markdown, "write the table as Markdown");
+  app.add_option("--folding-table", g_folding,
+                 "write B4+B5+B6 in the study's layout (rows Hi, columns GW 22 29 32 34) beside "
+                 "the study's values, Markdown");
+}
+
+void run() {
+  for (const auto& p : {g_csv, g_markdown, g_folding})
+    if (!p.empty()) check_output(p);
+  std::vector<StudyRow> rows;
+  for (const auto& spec : g_rows) {
+    std::vector<std::string> f;
+    std::stringstream ss(spec);
+    for (std::string part; std::getline(ss, part, ',');) f.push_back(part);
+    if (f.size() != 4)
+      throw UsageError("row '" + spec + "': expected HI_MM,SURFACE,GI_JSON,SPANGY_JSON");
+    double hi;
+    try {
+      hi = std::stod(f[0]);
+    } catch (const std::exception&) {
+      throw UsageError("row '" + spec + "': '" + f[0] + "' is not a thickness in mm");
+    }
+    rows.push_back(read_study_row(hi, f[1], f[2], f[3]));
+  }
+  if (!g_csv.empty()) write_file_atomic(g_csv, study_csv(rows));
+  if (!g_markdown.empty()) write_file_atomic(g_markdown, study_text(rows, true));
+  if (!g_folding.empty()) write_file_atomic(g_folding, study_folding_markdown(rows));
+  std::cout << study_text(rows, false);
+}
+
+}  // namespace foldkit::cli
