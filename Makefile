@@ -35,11 +35,11 @@ tests-build: $(BINS) $(UNITS)
 
 $(BUILD)/%.o: %.cpp
 	@mkdir -p $(@D)
-	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
+	@echo "CXX $<"
+	@scripts/compile.sh $@ $< $(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
 
 $(LIBA): $(LIB_OBJ)
-	@rm -f $@
-	ar rcs $@ $^
+	@flock $@.lock sh -c 'rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@'
 
 $(BUILD)/bin/%: $(BUILD)/tools/%.o $(BUILD)/lib/tool_main.o $(LIBA)
 	@mkdir -p $(@D)
