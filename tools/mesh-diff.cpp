@@ -1,0 +1,84 @@
+// mesh-diff: compares two meshes within a tolerance (for golden tests).
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string_view>
+
+#include "atomic_file.hpp"
+#include "cli.hpp"
+#include "error.hpp"
+#include "mesh_compare.hpp"
+#include "mesh_io.hpp"
+
+namespace foldkit::cli {
+
+namespace {
+std::string path_a, path_b;
+double rel = 1e-9, abs_tol = 1e-12;
+int max_reports = 20;
+std::vector<std::string> ignore;
+
+// The file as written: no orientation repair, so the comparison sees exactly
+// what the producing tool wrote.
+Mesh read_raw(const std::string& path) {
+  return with_context("reading " + (path == "-" ? std::string("stdin") : path), [&] {
+    std::string bytes = read_file(path);
+    const MeshFormat* fmt = nullptr;
+    if (path == "-") {
+      std::string_view head(bytes.data(), std::min<std::size_t>(bytes.size(), 4096));
+      for (const auto* f : mesh_formats())
+        if (f->sniff(head)) {
+          fmt = f;
+          break;
+        }
+      if (!fmt) throw Error("cannot recognise the format of the data on stdin");
+    } else {
+      fmt = &format_for_path(path);
+    }
+    if (bytes.empty()) throw Error("file is empty");
+    return fmt->read(bytes, path == "-" ? "stdin" : path);
+  });
+}
+}  // namespace
+
+ToolSpec spec() {
+  return {"mesh-diff", "compare two meshes within a tolerance",
+          "Compares points, cells (exactly) and every point, cell and field array of B against A, "
+          "in any formats read_mesh reads (as stored: orientation is not repaired). Values agree "
+          "when |a - b| <= ABS + REL * max(|a|, |b|). Prints the differences (array, index, both "
+          "values) on stdout. Exit status: 0 same, 1 different (or unreadable input), 2 usage."};
+}
+
+void usage(CLI::App& app) {
+  app.add_option("A", path_a, "first mesh (reference)")->required();
+  app.add_option("B", path_b, "second mesh")->required();
+  app.add_option("--tol", rel, "relative tolerance")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--abs", abs_tol, "absolute tolerance (in the data's units)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--ignore", ignore, "array name to skip (repeatable)")->take_all();
+  app.add_option("--max-reports", max_reports, "lines of differences shown at most")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+}
+
+void run() {
+  if (path_a == "-" && path_b == "-") throw UsageError("only one of A and B can be stdin");
+  Mesh a = read_raw(path_a), b = read_raw(path_b);
+  MeshComparison r = mesh_compare(a, b, Tolerance{rel, abs_tol}, max_reports, ignore);
+  if (r.same()) {
+    std::ostringstream msg;
+    msg << path_a << " and " << path_b << " agree (tol " << rel << ", abs " << abs_tol << ")";
+    info(msg.str());
+    return;
+  }
+  std::cout << path_a << " vs " << path_b << ": " << r.differences << " difference"
+            << (r.differences == 1 ? "" : "s") << "\n";
+  for (const auto& s : r.reports) std::cout << s << "\n";
+  std::cout.flush();
+  std::exit(1);
+}
+
+}  // namespace foldkit::cli
