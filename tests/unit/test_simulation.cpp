@@ -1,0 +1,166 @@
+// The integration loop: energy bookkeeping, determinism across thread counts
+// and segment splits, loud failure on instability.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+#include <random>
+
+#include "error.hpp"
+#include "grow_test_mesh.hpp"
+#include "simulation.hpp"
+
+using namespace foldkit;
+using foldkit::testing::grid_state;
+
+namespace {
+
+State box(int n, double h, unsigned seed, double jitter) {
+  State s = grid_state(n, h);
+  s.params_set = true;
+  s.params.thickness_initial = 2.0 * h;
+  s.params.thickening = h;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-jitter, jitter);
+  for (Eigen::Index i = 0; i < s.x.rows(); ++i)
+    for (int c = 0; c < 3; ++c) s.x(i, c) += U(rng) * h;
+  return s;
+}
+
+bool same_bytes(const Points& a, const Points& b) {
+  return a.rows() == b.rows() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+}  // namespace
+
+TEST(Simulation, TimeStepAndGrid) {
+  ModelParams p;
+  EXPECT_DOUBLE_EQ(time_step(p, 0.02), 0.05 * std::sqrt(0.01 * 0.0004 / 5.0));
+  p.dt_scale = 2.0;
+  EXPECT_DOUBLE_EQ(time_step(p, 0.02), 0.1 * std::sqrt(0.01 * 0.0004 / 5.0));
+  EXPECT_EQ(step_of_time(0.0, 1e-4), 0);
+  EXPECT_EQ(step_of_time(0.10004, 1e-4), 1000);
+}
+
+TEST(Simulation, EnergyConservedWithoutDamping) {
+  State s = box(4, 0.1, 1, 0.05);
+  s.params.alpha = 0.0;       // no growth: E does not depend on t
+  s.params.thickening = 0.0;  // gm, mu fixed
+  s.params.damping = 0.0;
+  s.params.contact = false;
+  s.params.dt_scale = 0.1;
+  Simulation sim(s, 0);
+  StepLog log;
+  sim.advance(&log);
+  const double E0 = log.kinetic + log.elastic;
+  ASSERT_GT(log.elastic, 0.0);
+  double worst = 0, kmax = 0;
+  for (int i = 0; i < 400; ++i) {
+    sim.advance(&log);
+    worst = std::max(worst, std::fabs(log.kinetic + log.elastic - E0) / E0);
+    kmax = std::max(kmax, log.kinetic);
+  }
+  EXPECT_GT(kmax, 0.1 * E0) << "the body should oscillate";
+  EXPECT_LT(worst, 1e-4);
+}
+
+TEST(Simulation, EnergyDecreasesWithDamping) {
+  State s = box(4, 0.1, 2, 0.05);
+  s.params.alpha = 0.0;
+  s.params.thickening = 0.0;
+  s.params.contact = false;
+  Simulation sim(s, 0);
+  StepLog log;
+  sim.advance(&log);
+  double prev = log.kinetic + log.elastic;
+  const double E0 = prev;
+  for (int i = 0; i < 300; ++i) {
+    sim.advance(&log);
+    const double E = log.kinetic + log.elastic;
+    EXPECT_LE(E, prev * (1 + 1e-12)) << "step " << log.step;
+    prev = E;
+  }
+  EXPECT_LT(prev, 0.5 * E0);
+}
+
+TEST(Simulation, ThreadCountDoesNotChangeBytes) {
+  // 12^3 cubes: above the parallel thresholds of every loop.
+  State s = box(12, 0.05, 3, 0.02);
+  s.params.alpha = 20.0;  // fast growth, so something happens in few steps
+  State out1 = s, out2 = s;
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  {
+    Simulation sim(s, 0);
+    for (int i = 0; i < 60; ++i) sim.advance();
+    sim.store(out1);
+  }
+  omp_set_num_threads(2);
+  {
+    Simulation sim(s, 0);
+    for (int i = 0; i < 60; ++i) sim.advance();
+    sim.store(out2);
+  }
+  omp_set_num_threads(saved);
+  EXPECT_TRUE(same_bytes(out1.x, out2.x));
+  EXPECT_TRUE(same_bytes(out1.v, out2.v));
+  EXPECT_TRUE(same_bytes(out1.contact_anchor, out2.contact_anchor));
+  EXPECT_FALSE(same_bytes(out1.x, s.x));
+}
+
+TEST(Simulation, SegmentsChainExactly) {
+  State s = box(5, 0.05, 4, 0.02);
+  s.params.alpha = 20.0;
+  State whole = s;
+  {
+    Simulation sim(s, 0);
+    for (int i = 0; i < 300; ++i) sim.advance();
+    sim.store(whole);
+  }
+  State half = s;
+  {
+    Simulation sim(s, 0);
+    for (int i = 0; i < 130; ++i) sim.advance();
+    sim.store(half);
+  }
+  ASSERT_GT(half.contact_anchor.rows(), 0);
+  State rest = half;
+  {
+    Simulation sim(half, half.step);
+    for (int i = 130; i < 300; ++i) sim.advance();
+    sim.store(rest);
+  }
+  EXPECT_EQ(rest.step, 300);
+  EXPECT_EQ(rest.t, whole.t);
+  EXPECT_TRUE(same_bytes(rest.x, whole.x));
+  EXPECT_TRUE(same_bytes(rest.v, whole.v));
+  EXPECT_TRUE(same_bytes(rest.contact_anchor, whole.contact_anchor));
+}
+
+TEST(Simulation, HugeTimeStepFailsLoudly) {
+  State s = box(4, 0.1, 5, 0.05);
+  s.params.dt_scale = 50.0;
+  Simulation sim(s, 0);
+  try {
+    for (int i = 0; i < 1000; ++i) sim.advance();
+    FAIL() << "no failure detected";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("numerical failure at step"), std::string::npos) << m;
+    EXPECT_NE(m.find("GA "), std::string::npos) << m;
+    EXPECT_NE(m.find("limit"), std::string::npos) << m;
+  }
+}
+
+TEST(Simulation, RejectsInconsistentState) {
+  State s = box(2, 0.1, 6, 0.0);
+  State bad = s;
+  bad.v.conservativeResize(bad.v.rows() - 1, 3);
+  EXPECT_THROW(Simulation(bad, 0), Error);
+  bad = s;
+  bad.params_set = false;
+  EXPECT_THROW(Simulation(bad, 0), Error);
+  bad = s;
+  bad.tet_normal.conservativeResize(3, 3);
+  EXPECT_THROW(Simulation(bad, 0), Error);
+}
