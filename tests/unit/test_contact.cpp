@@ -1,0 +1,519 @@
+// Self-contact and midplane constraint: closest points against analytic
+// cases and brute-force sampling, proximity lists against brute force, force
+// laws against their closed forms, momentum, determinism across threads.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <set>
+#include <utility>
+
+#include "contact.hpp"
+#include "error.hpp"
+#include "point_triangle_distance.hpp"
+#include "spatial_hash.hpp"
+
+using namespace foldkit;
+using Eigen::Vector3d;
+
+namespace {
+
+Vector3d row3(const Points& x, int i) {
+  return x.row(i).transpose();
+}
+
+// nx x ny vertex grid of spacing h at height z, origin (x0, y0); triangles
+// face +z if up, else -z. Vertex ids start at first.
+void add_grid(std::vector<Vector3d>& pts, std::vector<std::array<int, 3>>& tris, int nx, int ny,
+              double h, double x0, double y0, double z, bool up) {
+  const int first = static_cast<int>(pts.size());
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) pts.emplace_back(x0 + i * h, y0 + j * h, z);
+  auto id = [&](int i, int j) { return first + j * nx + i; };
+  for (int j = 0; j + 1 < ny; ++j)
+    for (int i = 0; i + 1 < nx; ++i) {
+      std::array<int, 3> t1 = {id(i, j), id(i + 1, j), id(i + 1, j + 1)};
+      std::array<int, 3> t2 = {id(i, j), id(i + 1, j + 1), id(i, j + 1)};
+      if (!up) {
+        std::swap(t1[1], t1[2]);
+        std::swap(t2[1], t2[2]);
+      }
+      tris.push_back(t1);
+      tris.push_back(t2);
+    }
+}
+
+Points to_points(const std::vector<Vector3d>& p) {
+  Points x(static_cast<Eigen::Index>(p.size()), 3);
+  for (std::size_t i = 0; i < p.size(); ++i) x.row(static_cast<Eigen::Index>(i)) = p[i].transpose();
+  return x;
+}
+
+Tris to_tris(const std::vector<std::array<int, 3>>& t) {
+  Tris f(static_cast<Eigen::Index>(t.size()), 3);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    for (int k = 0; k < 3; ++k) f(static_cast<Eigen::Index>(i), k) = t[i][k];
+  return f;
+}
+
+// Two bumpy grids facing each other, gap about 0.15 a: many active pairs.
+struct TwoSheets {
+  Points x;
+  Tris faces;
+  double a = 0.02;
+};
+
+TwoSheets two_sheets(int n, unsigned seed) {
+  TwoSheets s;
+  std::vector<Vector3d> pts;
+  std::vector<std::array<int, 3>> tris;
+  add_grid(pts, tris, n, n, s.a, 0, 0, 0, true);
+  add_grid(pts, tris, n, n, s.a, 0.37 * s.a, 0.21 * s.a, 0.15 * s.a, false);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (auto& p : pts) p += s.a * Vector3d(u(rng), u(rng), u(rng));
+  s.x = to_points(pts);
+  s.faces = to_tris(tris);
+  return s;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Point-triangle distance
+
+TEST(PointTriangleDistance, AnalyticRegions) {
+  const Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  struct Case {
+    Vector3d p, closest;
+    double u, v, w;
+  };
+  const Case cases[] = {
+      {{-1, -1, 2}, {0, 0, 0}, 1, 0, 0},                 // vertex a
+      {{3, -1, -1}, {1, 0, 0}, 0, 1, 0},                 // vertex b
+      {{-0.5, 4, 0.5}, {0, 1, 0}, 0, 0, 1},              // vertex c
+      {{0.25, -2, 1}, {0.25, 0, 0}, 0.75, 0.25, 0},      // edge ab
+      {{-3, 0.75, -1}, {0, 0.75, 0}, 0.25, 0, 0.75},     // edge ac
+      {{1, 1, 0.3}, {0.5, 0.5, 0}, 0, 0.5, 0.5},         // edge bc
+      {{0.2, 0.3, -0.7}, {0.2, 0.3, 0}, 0.5, 0.2, 0.3},  // face
+  };
+  for (const Case& k : cases) {
+    const ClosestPoint r = point_triangle_distance(k.p, a, b, c);
+    EXPECT_NEAR((r.point - k.closest).norm(), 0.0, 1e-14) << k.p.transpose();
+    EXPECT_NEAR(r.u, k.u, 1e-14);
+    EXPECT_NEAR(r.v, k.v, 1e-14);
+    EXPECT_NEAR(r.w, k.w, 1e-14);
+    EXPECT_NEAR(r.distance, (k.p - k.closest).norm(), 1e-14);
+  }
+}
+
+TEST(PointTriangleDistance, MatchesBruteForceSampling) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const int n = 150;  // samples per edge
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vector3d a(g(rng), g(rng), g(rng)), b(g(rng), g(rng), g(rng)), c(g(rng), g(rng), g(rng));
+    const Vector3d p = 1.5 * Vector3d(g(rng), g(rng), g(rng));
+    const ClosestPoint r = point_triangle_distance(p, a, b, c);
+    ASSERT_GE(r.u, 0.0);
+    ASSERT_GE(r.v, 0.0);
+    ASSERT_GE(r.w, 0.0);
+    ASSERT_NEAR(r.u + r.v + r.w, 1.0, 1e-12);
+    ASSERT_NEAR((r.u * a + r.v * b + r.w * c - r.point).norm(), 0.0, 1e-12);
+    double best = 1e300;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) {
+        const Vector3d q = a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n);
+        best = std::min(best, (p - q).norm());
+      }
+    const double h = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()}) / n;
+    EXPECT_LE(r.distance, best + 1e-12) << "trial " << trial;
+    EXPECT_GE(r.distance, best - h) << "trial " << trial;
+  }
+}
+
+TEST(PointTriangleDistance, DegenerateTrianglesStayFinite) {
+  const Vector3d p(0.3, 1.0, 0.2);
+  // Collinear: distance to the segment [(0,0,0), (2,0,0)].
+  const ClosestPoint r = point_triangle_distance(p, {0, 0, 0}, {1, 0, 0}, {2, 0, 0});
+  EXPECT_NEAR(r.distance, std::hypot(1.0, 0.2), 1e-14);
+  EXPECT_NEAR(r.point.x(), 0.3, 1e-14);
+  // All three vertices equal.
+  const ClosestPoint s = point_triangle_distance(p, {1, 1, 1}, {1, 1, 1}, {1, 1, 1});
+  EXPECT_NEAR(s.distance, (p - Vector3d(1, 1, 1)).norm(), 1e-14);
+}
+
+// ---------------------------------------------------------------------------
+// Spatial hash
+
+TEST(SpatialHash, ReportsEveryOverlappingBoxOnce) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 10), s(0, 3);
+  const int nb = 300;
+  Points lo(nb, 3), hi(nb, 3);
+  for (int b = 0; b < nb; ++b)
+    for (int k = 0; k < 3; ++k) {
+      lo(b, k) = u(rng);
+      hi(b, k) = lo(b, k) + s(rng);
+    }
+  const SpatialHash grid(lo, hi, 0.7);
+  for (int q = 0; q < 200; ++q) {
+    Eigen::RowVector3d qlo(u(rng) - 1, u(rng) - 1, u(rng) - 1);
+    Eigen::RowVector3d qhi = qlo + Eigen::RowVector3d(s(rng), s(rng), s(rng));
+    std::vector<int> got;
+    grid.query(qlo, qhi, [&](int b) { got.push_back(b); });
+    std::vector<int> sorted = got;
+    std::sort(sorted.begin(), sorted.end());
+    ASSERT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) << "duplicate";
+    for (int b = 0; b < nb; ++b) {
+      const bool overlap =
+          (lo.row(b).array() <= qhi.array()).all() && (hi.row(b).array() >= qlo.array()).all();
+      if (overlap) {
+        EXPECT_TRUE(std::binary_search(sorted.begin(), sorted.end(), b));
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Proximity lists
+
+TEST(Contact, ListMatchesBruteForceOnRandomSoup) {
+  std::mt19937 rng(11);
+  const double a = 0.05;
+  std::uniform_real_distribution<double> u(0, 8 * a);
+  std::uniform_int_distribution<int> pick(0, 199);
+  Points x(200, 3);
+  for (int i = 0; i < 200; ++i) x.row(i) << u(rng), u(rng), u(rng);
+  Tris f(400, 3);
+  for (int t = 0; t < 400; ++t) {
+    int i = pick(rng), j, k;
+    do j = pick(rng);
+    while (j == i);
+    do k = pick(rng);
+    while (k == i || k == j);
+    f.row(t) << i, j, k;
+  }
+  Contact c(f, 200, a, 5.0, 1, 0, 0.0, Points());
+  c.rebuild(x);
+  std::set<std::pair<int, int>> brute;
+  for (int n : c.surface_nodes())
+    for (int t = 0; t < f.rows(); ++t) {
+      if (f(t, 0) == n || f(t, 1) == n || f(t, 2) == n) continue;
+      if (point_triangle_distance(row3(x, n), row3(x, f(t, 0)), row3(x, f(t, 1)), row3(x, f(t, 2)))
+              .distance < c.hs())
+        brute.emplace(n, t);
+    }
+  ASSERT_GT(brute.size(), 100u);
+  std::vector<std::pair<int, int>> list;
+  for (std::size_t q = 0; q < c.pairs(); ++q)
+    list.emplace_back(c.pair_nodes()[q], c.pair_triangles()[q]);
+  EXPECT_TRUE(std::is_sorted(list.begin(), list.end()));
+  const std::set<std::pair<int, int>> got(list.begin(), list.end());
+  EXPECT_TRUE(got == brute);
+  EXPECT_EQ(list.size(), brute.size());
+}
+
+TEST(Contact, PairsExcludeTrianglesContainingTheNode) {
+  // A fine grid (spacing 0.3 a): every incident triangle is within hs.
+  std::vector<Vector3d> pts;
+  std::vector<std::array<int, 3>> tris;
+  const double a = 0.1;
+  add_grid(pts, tris, 8, 8, 0.3 * a, 0, 0, 0, true);
+  const Points x = to_points(pts);
+  const Tris f = to_tris(tris);
+  Contact c(f, x.rows(), a, 5.0, 1, 0, 0.0, Points());
+  c.rebuild(x);
+  ASSERT_GT(c.pairs(), 0u);
+  for (std::size_t q = 0; q < c.pairs(); ++q) {
+    const int n = c.pair_nodes()[q], t = c.pair_triangles()[q];
+    EXPECT_TRUE(f(t, 0) != n && f(t, 1) != n && f(t, 2) != n) << n << " in " << t;
+  }
+}
+
+TEST(Contact, ListCoversEveryContactWithinTheRebuildDistance) {
+  TwoSheets s = two_sheets(12, 5);
+  Contact c(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, Points());
+  c.rebuild(s.x);
+  std::mt19937 rng(9);
+  std::normal_distribution<double> g(0, 1);
+  Points y = s.x;
+  for (Eigen::Index i = 0; i < y.rows(); ++i) {
+    Vector3d d(g(rng), g(rng), g(rng));
+    y.row(i) += (0.999 * c.rebuild_distance() * d.normalized()).transpose();
+  }
+  ASSERT_FALSE(c.needs_rebuild(y));
+  std::set<std::pair<int, int>> list;
+  for (std::size_t q = 0; q < c.pairs(); ++q)
+    list.emplace(c.pair_nodes()[q], c.pair_triangles()[q]);
+  int close = 0;
+  for (int n : c.surface_nodes())
+    for (int t = 0; t < s.faces.rows(); ++t) {
+      const auto& f = s.faces;
+      if (f(t, 0) == n || f(t, 1) == n || f(t, 2) == n) continue;
+      if (point_triangle_distance(row3(y, n), row3(y, f(t, 0)), row3(y, f(t, 1)), row3(y, f(t, 2)))
+              .distance < c.hc()) {
+        ++close;
+        EXPECT_TRUE(list.count({n, t})) << n << " " << t;
+      }
+    }
+  EXPECT_GT(close, 50);
+}
+
+TEST(Contact, NeedsRebuildAtStatedDisplacement) {
+  const double a = 0.1;
+  Points x(4, 3);
+  x << 0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 5, 5;  // node 3 is not on the surface
+  Tris f(1, 3);
+  f << 0, 1, 2;
+  Contact c(f, 4, a, 5.0, 1, 0, 0.0, Points());
+  EXPECT_TRUE(c.needs_rebuild(x));  // no anchor yet
+  EXPECT_EQ(c.anchor().rows(), 0);
+  c.rebuild(x);
+  EXPECT_EQ(c.anchor(), x);
+  const double delta = 0.5 * (0.6 * a - 0.2 * a);
+  EXPECT_DOUBLE_EQ(c.rebuild_distance(), delta);
+  Points y = x;
+  y.row(3) += Eigen::RowVector3d(10, 0, 0);
+  EXPECT_FALSE(c.needs_rebuild(y));
+  y.row(1) += Eigen::RowVector3d(0.6, 0.8, 0) * (0.99 * delta);
+  EXPECT_FALSE(c.needs_rebuild(y));
+  y.row(1) = x.row(1) + Eigen::RowVector3d(0.6, 0.8, 0) * (1.01 * delta);
+  EXPECT_TRUE(c.needs_rebuild(y));
+}
+
+// ---------------------------------------------------------------------------
+// Forces
+
+TEST(Contact, ForceLawAndDirection) {
+  // Node 3 above the interior of triangle 0-1-2 at height d: force
+  // kc a^2 (hc - d)/hc along +z on the node, minus that split barycentrically.
+  const double a = 0.1, K = 5.0;
+  Points x(6, 3);
+  const double d = 0.05 * a;
+  x << 0, 0, 0, a, 0, 0, 0, a, 0, 0.2 * a, 0.3 * a, d, 0.2 * a, 5 * a, 5 * a, 5 * a, 0.3 * a, 5 * a;
+  Tris f(2, 3);
+  f << 0, 1, 2, 3, 4, 5;
+  Contact c(f, 6, a, K, 1, 0, 0.0, Points());
+  c.rebuild(x);
+  Points F = Points::Zero(6, 3);
+  c.add_forces(x, F);
+  EXPECT_EQ(c.active_pairs(x), 1u);
+  const double mag = 10 * K * a * a * (0.2 * a - d) / (0.2 * a);
+  EXPECT_NEAR(F(3, 0), 0.0, 1e-15);
+  EXPECT_NEAR(F(3, 1), 0.0, 1e-15);
+  EXPECT_NEAR(F(3, 2), mag, 1e-14 * mag);
+  EXPECT_NEAR(F(0, 2), -0.5 * mag, 1e-14 * mag);
+  EXPECT_NEAR(F(1, 2), -0.2 * mag, 1e-14 * mag);
+  EXPECT_NEAR(F(2, 2), -0.3 * mag, 1e-14 * mag);
+  // add_forces adds.
+  c.add_forces(x, F);
+  EXPECT_NEAR(F(3, 2), 2 * mag, 1e-14 * mag);
+  // On the triangle: full force along the outward normal (+z).
+  x(3, 2) = 0.0;
+  F.setZero();
+  c.add_forces(x, F);
+  EXPECT_NEAR(F(3, 2), 10 * K * a * a, 1e-12);
+  // Outside hc: nothing.
+  x(3, 2) = 0.21 * a;
+  F.setZero();
+  c.add_forces(x, F);
+  EXPECT_EQ(F.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(c.active_pairs(x), 0u);
+}
+
+TEST(Contact, NodeDrivenIntoTriangleStopsOutsideHalfSkin) {
+  // Triangle 0-1-2 at z = 0 facing +z, held fixed. Node 3 belongs to a tall
+  // triangle far above and falls onto it. Symplectic Euler with the model's
+  // dt; energy balance gives the stopping distance
+  // d_min = hc - v0 sqrt(m hc / (kc a^2)).
+  const double a = 0.02, K = 5.0, rho = 0.01;
+  const double m = rho * a * a * a, dt = 0.05 * std::sqrt(rho * a * a / K);
+  const double hc = 0.2 * a, kc = 10 * K;
+  const double v0 = 0.3 * hc * std::sqrt(kc * a * a / (m * hc));  // reaches 0.3 hc into the skin
+  Points x(6, 3);
+  x << -3 * a, -3 * a, 0, 4 * a, -3 * a, 0, -3 * a, 4 * a, 0, 0.1 * a, 0.2 * a, 0.9 * a, 0.1 * a,
+      0.2 * a, 8 * a, 1.1 * a, 0.2 * a, 8 * a;
+  Tris f(2, 3);
+  f << 0, 1, 2, 3, 5, 4;
+  Contact c(f, 6, a, K, 1, 0, 0.0, Points());
+  double v = -v0, zmin = 1e9;
+  int rebuilds = 0;
+  for (int step = 0; step < 4000; ++step) {
+    if (c.needs_rebuild(x)) {
+      c.rebuild(x);
+      ++rebuilds;
+    }
+    Points F = Points::Zero(6, 3);
+    c.add_forces(x, F);
+    v += F(3, 2) / m * dt;
+    x(3, 2) += v * dt;
+    zmin = std::min(zmin, x(3, 2));
+    ASSERT_GT(x(3, 2), 0.0) << "crossed the triangle at step " << step;
+  }
+  EXPECT_GT(rebuilds, 1);
+  EXPECT_GT(v, 0.0);  // bounced
+  EXPECT_GT(zmin, 0.5 * hc);
+  EXPECT_NEAR(zmin, 0.7 * hc, 0.03 * hc);
+}
+
+TEST(Contact, ParallelSheetsPushedTogetherDoNotInterpenetrate) {
+  // Bottom sheet fixed (faces +z); top sheet (faces -z), offset sideways so
+  // nodes meet faces, edges and vertices, pushed down by a constant load and
+  // an initial velocity, damped as in the model.
+  const double a = 0.02, K = 5.0, rho = 0.01, gamma = 2.0;
+  const double m = rho * a * a * a, dt = 0.05 * std::sqrt(rho * a * a / K);
+  std::vector<Vector3d> pts;
+  std::vector<std::array<int, 3>> tris;
+  const int n = 7;
+  add_grid(pts, tris, n, n, a, 0, 0, 0, true);
+  add_grid(pts, tris, n - 2, n - 2, a, 1.3 * a, 1.2 * a, 0.4 * a, false);
+  Points x = to_points(pts);
+  const Tris f = to_tris(tris);
+  const int nb = n * n;
+  const Eigen::Index nv = x.rows();
+  Contact c(f, nv, a, K, 1, 0, 0.0, Points());
+  Points v = Points::Zero(nv, 3);
+  const double load = 0.1 * 10 * K * a * a;  // static penetration 0.1 hc per contact
+  for (Eigen::Index i = nb; i < nv; ++i) v(i, 2) = -0.5;
+  for (int step = 0; step < 8000; ++step) {
+    if (c.needs_rebuild(x)) c.rebuild(x);
+    Points F = Points::Zero(nv, 3);
+    c.add_forces(x, F);
+    for (Eigen::Index i = nb; i < nv; ++i) {
+      F(i, 2) -= load;
+      // Only the normal motion is integrated: the sheets have no elasticity
+      // of their own, so free nodes would slide off each other sideways.
+      F(i, 2) -= gamma * (a * a * a) * v(i, 2);
+      v(i, 2) += F(i, 2) / m * dt;
+      x(i, 2) += v(i, 2) * dt;
+      ASSERT_GT(x(i, 2), 0.0) << "top node " << i << " crossed at step " << step;
+    }
+  }
+  // Settled in contact: gap below hc, above zero, nothing moving.
+  for (Eigen::Index i = nb; i < nv; ++i) {
+    EXPECT_GT(x(i, 2), 0.25 * c.hc());
+    EXPECT_LT(x(i, 2), c.hc());
+    EXPECT_LT(v.row(i).norm(), 1e-6);
+  }
+  // Every bottom node is still below the top surface.
+  for (int i = 0; i < nb; ++i)
+    for (Eigen::Index t = 2 * (n - 1) * (n - 1); t < f.rows(); ++t) {
+      const ClosestPoint cp =
+          point_triangle_distance(row3(x, i), row3(x, f(t, 0)), row3(x, f(t, 1)), row3(x, f(t, 2)));
+      const Vector3d nrm =
+          (row3(x, f(t, 1)) - row3(x, f(t, 0))).cross(row3(x, f(t, 2)) - row3(x, f(t, 0)));
+      if (cp.u > 0 && cp.v > 0 && cp.w > 0) {  // node under the triangle's interior
+        EXPECT_GT((row3(x, i) - cp.point).dot(nrm), 0.0) << i << " vs " << t;
+      }
+    }
+}
+
+TEST(Contact, MomentumIsConserved) {
+  TwoSheets s = two_sheets(14, 1);
+  Contact c(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, Points());
+  c.rebuild(s.x);
+  ASSERT_GT(c.active_pairs(s.x), 100u);
+  Points F = Points::Zero(s.x.rows(), 3);
+  c.add_forces(s.x, F);
+  const Eigen::RowVector3d sum = F.colwise().sum();
+  const double scale = F.rowwise().norm().sum();
+  EXPECT_LT(sum.norm(), 1e-13 * scale);
+  Vector3d torque = Vector3d::Zero();
+  for (Eigen::Index i = 0; i < F.rows(); ++i)
+    torque += row3(s.x, static_cast<int>(i)).cross(row3(F, static_cast<int>(i)));
+  EXPECT_LT(torque.norm(), 1e-13 * scale);
+}
+
+TEST(Contact, SameBytesForAnyThreadCount) {
+  TwoSheets s = two_sheets(60, 2);
+  auto run = [&](int threads, Contact& c) {
+    omp_set_num_threads(threads);
+    c.rebuild(s.x);
+    Points F = Points::Constant(s.x.rows(), 3, 0.125);
+    c.add_forces(s.x, F);
+    return F;
+  };
+  Contact c1(s.faces, s.x.rows(), s.a, 5.0, 2, 0, 0.5, s.x);
+  Contact c2(s.faces, s.x.rows(), s.a, 5.0, 2, 0, 0.5, s.x);
+  Points x_moved = s.x;
+  const Points F1 = run(1, c1), F2 = run(2, c2);
+  omp_set_num_threads(omp_get_num_procs());
+  ASSERT_GT(c1.active_pairs(s.x), 1000u);
+  EXPECT_EQ(c1.pair_nodes(), c2.pair_nodes());
+  EXPECT_EQ(c1.pair_triangles(), c2.pair_triangles());
+  EXPECT_EQ(0, std::memcmp(F1.data(), F2.data(), sizeof(double) * F1.size()));
+}
+
+TEST(Contact, RestartFromStoredAnchorIsExact) {
+  TwoSheets s = two_sheets(20, 4);
+  Contact run(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, Points());
+  run.rebuild(s.x);
+  Points y = s.x;
+  y.col(2).array() += 0.3 * run.rebuild_distance();
+  ASSERT_FALSE(run.needs_rebuild(y));
+  Contact restarted(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, Points());
+  restarted.rebuild(run.anchor());
+  Points F1 = Points::Zero(y.rows(), 3), F2 = F1;
+  run.add_forces(y, F1);
+  restarted.add_forces(y, F2);
+  EXPECT_EQ(0, std::memcmp(F1.data(), F2.data(), sizeof(double) * F1.size()));
+}
+
+// ---------------------------------------------------------------------------
+// Midplane
+
+TEST(Contact, MidplanePushesCrossedNodesBack) {
+  const double a = 0.1, K = 5.0, off = 0.3, hc = 0.2 * a;
+  // Three separate triangles far apart (no contact between them). Axis 1 (y).
+  // Node 0: starts at y < off - a, crosses. Node 3: starts below, stays.
+  // Node 6: starts within 0.5 a of the plane, crosses: not held.
+  // Node 9 (fourth triangle): starts above, crosses downward.
+  Points X(12, 3);
+  X << 0, off - 2 * a, 0, 0, off - 3 * a, 0, 0, off - 3 * a, 1,      //
+      5, off - 1.5 * a, 0, 5, off - 3 * a, 0, 5, off - 3 * a, 1,     //
+      10, off - 0.4 * a, 0, 10, off - 3 * a, 0, 10, off - 3 * a, 1,  //
+      15, off + 2 * a, 0, 15, off + 3 * a, 0, 15, off + 3 * a, 1;
+  Tris f(4, 3);
+  f << 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11;
+  Points x = X;
+  x(0, 1) = off + 0.1 * a;
+  x(3, 1) = off - 0.2 * a;
+  x(6, 1) = off + 0.1 * a;
+  x(9, 1) = off - 0.05 * a;
+  Contact whole(f, 12, a, K, 2, 1, off, X);
+  whole.rebuild(x);
+  EXPECT_EQ(whole.pairs(), 0u);
+  Points F = Points::Zero(12, 3);
+  whole.add_forces(x, F);
+  EXPECT_NEAR(F(0, 1), -(0.1 * a) / hc * a * a * K, 1e-15);
+  EXPECT_NEAR(F(9, 1), (0.05 * a) / hc * a * a * K, 1e-15);
+  F(0, 1) = F(9, 1) = 0.0;
+  EXPECT_EQ(F.cwiseAbs().maxCoeff(), 0.0);  // node 3 stayed, node 6 in the band
+  EXPECT_EQ(whole.midplane_crossings(x), 2u);
+
+  Contact half(f, 12, a, K, 1, 1, off, X);
+  half.rebuild(x);
+  Points G = Points::Zero(12, 3);
+  half.add_forces(x, G);
+  EXPECT_EQ(G.cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(Contact, RejectsBadInput) {
+  Tris f(1, 3);
+  f << 0, 1, 3;
+  EXPECT_THROW(Contact(f, 3, 0.1, 5.0, 1, 0, 0.0, Points()), Error);
+  f << 0, 1, 2;
+  EXPECT_THROW(Contact(f, 3, 0.0, 5.0, 1, 0, 0.0, Points()), Error);
+  EXPECT_THROW(Contact(f, 3, 0.1, 5.0, 3, 0, 0.0, Points()), Error);
+  EXPECT_THROW(Contact(f, 3, 0.1, 5.0, 2, 0, 0.0, Points()), Error);  // no reference
+  Contact c(f, 3, 0.1, 5.0, 1, 0, 0.0, Points());
+  Points bad = Points::Zero(2, 3);
+  EXPECT_THROW(c.rebuild(bad), Error);
+  Points nan = Points::Zero(3, 3);
+  nan(1, 0) = std::nan("");
+  EXPECT_THROW(c.rebuild(nan), Error);
+}
