@@ -10,6 +10,7 @@
 // an 80-byte header "foldkit binary STL" padded with zeros. Triangle surfaces
 // only; point, cell and field data have no place in STL and are not written.
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -169,7 +170,15 @@ void write(const Mesh& m, std::ostream& os) {
 }
 
 bool sniff(std::string_view head) {
-  if (!looks_ascii(head)) return false;
+  if (!looks_ascii(head)) {
+    // Binary STL has no signature: accept a head that is not text (sniffed
+    // after every text format, so this only decides between STL and .mesh).
+    if (head.size() < 84) return false;
+    return std::any_of(head.begin(), head.end(), [](char c) {
+      auto u = static_cast<unsigned char>(c);
+      return u == 0 || u >= 0x80 || (u < 0x20 && !std::isspace(u));
+    });
+  }
   // "solid" also starts some binary headers: require a facet or endsolid.
   return head.find("facet") != std::string_view::npos ||
          head.find("endsolid") != std::string_view::npos;

@@ -18,12 +18,6 @@ using namespace foldkit;
 
 namespace {
 
-std::string write_to_string(const MeshFormat& f, const Mesh& m) {
-  std::ostringstream os;
-  f.write(m, os);
-  return os.str();
-}
-
 // Expects `f` to throw an Error whose message contains `needle`.
 template <class F>
 void expect_error(F&& f, const std::string& needle) {
