@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# mesh-prep on the default brain: state written, summary figures in range,
+# meshio reads the state, and a second run gives the same bytes.
+source "${BASH_SOURCE%/*}/helpers/common.sh"
+"$BIN/mesh-prep" -o state.vtu --report report.json 2>err.txt || { cat err.txt; fail "mesh-prep failed"; }
+[ -s state.vtu ] || fail "no state.vtu"
+grep -Eq 'nodes, [0-9]+ tets' err.txt || fail "summary lacks the tet count"
+grep -q 'ml at BLL 59 mm' err.txt || fail "summary lacks the volume"
+$PY - <<'PY' || fail "report out of range"
+import json
+r = json.load(open("report.json"))
+assert abs(r["volume_ml"] - 58.0) <= 3.0, r["volume_ml"]
+assert abs(r["bll_mm"] - 59.0) < 1e-6, r["bll_mm"]
+assert 20000 <= r["tets"] <= 60000, r["tets"]
+assert r["surface_euler_characteristic"] == 2
+assert r["min_dihedral_deg"] > 10.0, r["min_dihedral_deg"]
+assert r["hemispheres"] == 2
+assert abs(r["long_axis"][0]) > 0.999
+PY
+if $PY -c "import meshio" 2>/dev/null; then
+  $PY - <<'PY' || fail "meshio cannot read the state"
+import meshio, json
+m = meshio.read("state.vtu")
+r = json.load(open("report.json"))
+tets = m.cells_dict["tetra"]
+assert len(tets) == r["tets"], (len(tets), r["tets"])
+assert len(m.points) == r["nodes"]
+for k in ("reference_position", "velocity", "distance_to_surface"):
+    assert k in m.point_data, k
+for k in ("tet_normal", "growth_mask"):
+    assert k in m.cell_data, k
+PY
+fi
+"$BIN/mesh-prep" -q -o state2.vtu
+cmp state.vtu state2.vtu || fail "two runs differ"
+"$BIN/mesh-prep" -q --threads 1 -o state3.vtu
+cmp state.vtu state3.vtu || fail "--threads 1 differs"
