@@ -20,9 +20,18 @@ View parse_view(const std::string& name) {
                    "' (lateral, medial, dorsal, ventral, frontal, occipital)");
 }
 
-Camera view_camera(View view, double azimuth_deg, double elevation_deg) {
+Axes parse_axes(const std::string& name) {
+  if (name == "foldkit") return Axes::Foldkit;
+  if (name == "ras") return Axes::Ras;
+  throw UsageError("unknown axes '" + name + "' (foldkit, ras)");
+}
+
+Camera view_camera(View view, double azimuth_deg, double elevation_deg, Axes axes) {
   using V3 = Eigen::Vector3d;
-  const V3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
+  // X anterior, Y left, Z superior, in the input's coordinates.
+  const V3 X = axes == Axes::Ras ? V3(0, 1, 0) : V3(1, 0, 0);
+  const V3 Y = axes == Axes::Ras ? V3(-1, 0, 0) : V3(0, 1, 0);
+  const V3 Z(0, 0, 1);
   V3 f = -Y, u = Z;
   switch (view) {
     case View::Lateral:
@@ -248,7 +257,7 @@ Image rasterise(const Points& V, const Tris& F, const Camera& cam, const RenderO
   double dir_x[kDirs], dir_y[kDirs];
   for (int k = 0; k < kDirs; ++k)
     dir_x[k] = std::cos(M_PI * k / kDirs), dir_y[k] = std::sin(M_PI * k / kDirs);
-  const double radii[3] = {0.25, 0.5, 1.0};
+  const double radii[3] = {0.33, 0.66, 1.0};
 
   const Rgb bg{srgb_to_linear(o.background.r), srgb_to_linear(o.background.g),
                srgb_to_linear(o.background.b)};
@@ -311,7 +320,11 @@ Image rasterise(const Points& V, const Tris& F, const Camera& cam, const RenderO
               double da = z - za, db = z - zb;  // > 0: neighbour nearer
               // Far-apart depths are different surfaces (silhouettes), not a valley.
               if (std::fabs(da) > 3 * r_mm || std::fabs(db) > 3 * r_mm) continue;
-              sum += std::clamp(0.5 * (da + db) / (0.2 * r_mm), 0.0, 1.0);
+              // Concavity as a slope (depth over distance): facet kinks of a
+              // coarse mesh stay below the threshold, sulci (slopes near 1) do not.
+              const double slope = 0.5 * (da + db) / std::max(r_mm, 1e-12);
+              const double u = std::clamp((slope - 0.05) / (0.45 - 0.05), 0.0, 1.0);
+              sum += u * u * (3 - 2 * u);
             }
           }
           occ = cnt ? o.ambient_occlusion * std::min(1.0, 2.0 * sum / cnt) : 0;

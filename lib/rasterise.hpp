@@ -43,7 +43,14 @@ struct Camera {
 // axis, positive turns the object to the viewer's right... i.e. the camera
 // moves left) and elevation (degrees, camera moves up). Centre and scale are
 // left at their defaults: call fit_camera or centre_camera next.
-Camera view_camera(View view, double azimuth_deg = 0, double elevation_deg = 0);
+// Anatomical frame of the input: Foldkit = +x anterior, +y left, +z superior
+// (states and surfaces); Ras = +x right, +y anterior, +z superior (NIfTI /
+// GIFTI / FreeSurfer / dHCP world coordinates).
+enum class Axes { Foldkit, Ras };
+Axes parse_axes(const std::string& name);  // "foldkit" or "ras"; UsageError otherwise
+
+Camera view_camera(View view, double azimuth_deg = 0, double elevation_deg = 0,
+                   Axes axes = Axes::Foldkit);
 
 // Centres the projected bounding box of V (#V by 3, mm) in the image and
 // chooses mm_per_pixel so it fills the image minus `margin` (fraction of the

@@ -15,7 +15,8 @@
 namespace foldkit::cli {
 
 namespace {
-std::string input, output, view_name = "lateral", color_by, colormap_name = "auto", title;
+std::string input, output, view_name = "lateral", axes_name = "foldkit", color_by,
+                           colormap_name = "auto", title;
 std::string background = "white", surface_color = "#ccc4b8";
 std::vector<double> range;
 int width = 800, height = 600, supersample = 3, font_scale = 0;
@@ -57,7 +58,8 @@ ToolSpec spec() {
   return {"render", "draw a triangle surface to PNG (software rasteriser, no display)",
           "Reads a surface (.vtu .vtk .gii .stl .off; a tet mesh is drawn by its boundary) and "
           "writes an RGB PNG. Orthographic camera presets on fixed anatomical axes: +x anterior "
-          "(the longitudinal axis), +y left, +z superior. lateral = seen from the left (anterior "
+          "(the longitudinal axis), +y left, +z superior (--axes ras for RAS inputs). lateral = "
+          "seen from the left (anterior "
           "on the left of the image), medial = from the right, dorsal = from above (anterior up), "
           "ventral = from below, frontal = from the front, occipital = from behind.\n"
           "The surface fills the frame by default; --fixed-scale draws a series (e.g. a growing "
@@ -72,6 +74,10 @@ void usage(CLI::App& app) {
   app.add_option("-o,--output", output, "output PNG ('-' = stdout)")->required();
   app.add_option("--view", view_name,
                  "camera preset: lateral medial dorsal ventral frontal occipital")
+      ->capture_default_str();
+  app.add_option("--axes", axes_name,
+                 "anatomical frame of the input: foldkit (+x anterior, +y "
+                 "left, +z superior) or ras (+x right, +y anterior, +z superior)")
       ->capture_default_str();
   app.add_option("--azimuth", azimuth, "turn the camera about the image's vertical axis, degrees")
       ->capture_default_str();
@@ -125,6 +131,7 @@ void usage(CLI::App& app) {
 void run() {
   check_output(output);
   const View view = parse_view(view_name);
+  const Axes axes = parse_axes(axes_name);
   const Rgb bg = parse_color(background, "--background");
   RenderOptions opts;
   opts.width = width, opts.height = height, opts.supersample = supersample;
@@ -181,7 +188,7 @@ void run() {
 
   const int fs = font_scale > 0 ? font_scale : std::max(1, height / 300);
   const int text_h = 10 * fs;
-  Camera cam = view_camera(view, azimuth, elevation);
+  Camera cam = view_camera(view, azimuth, elevation, axes);
   // Leave room for the title and the colour bar when fitting.
   const int reserved_top = title.empty() ? 0 : text_h + 2 * fs;
   const int reserved_bottom = colorbar && !color_by.empty() ? 2 * text_h + 4 * fs : 0;
