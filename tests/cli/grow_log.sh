@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# grow --log: header and one row per --log-every global steps, finite values;
+# the output state reads back with meshio.
+source "${BASH_SOURCE%/*}/helpers/common.sh"
+"$BIN/mesh-prep" -q -o s22.vtu --surface-spacing 0.2 --interior-spacing 0.4
+"$BIN/grow" -q s22.vtu --to-ga 22.3 -o s.vtu --log log.csv --log-every 20
+head -n1 log.csv | grep -qx "step,t,GA,kinetic_energy,elastic_energy,max_displacement,inverted_tets,contact_pairs" \
+  || fail "bad header: $(head -n1 log.csv)"
+rows=$(($(wc -l <log.csv) - 1))
+[ "$rows" -ge 3 ] || fail "only $rows log rows"
+awk -F, 'NR > 1 { if ($1 % 20 != 0) exit 1; for (i = 1; i <= 8; i++) if ($i !~ /^-?[0-9.e+-]+$/) exit 1 }' log.csv \
+  || fail "bad log row"
+awk -F, 'NR == 2 && $3 != 22 { exit 1 }' log.csv || fail "first row is not at GA 22"
+if $PY -c "import meshio" 2>/dev/null; then
+  $PY -c "
+import meshio, sys
+m = meshio.read('s.vtu')
+assert 'velocity' in m.point_data and 'contact_anchor' in m.point_data
+assert abs(m.field_data['GA'][0] - 22.3) < 1e-12 if hasattr(m.field_data['GA'], '__len__') else True
+" || fail "meshio cannot read the output"
+fi
+exit 0
