@@ -1,0 +1,75 @@
+// surface-extract: the outer surface of a state, in mm, zoomed to the BLL of
+// its GA (DESIGN section 5). Thin adapter over lib/extract_surface.hpp.
+#include <cstdio>
+
+#include "cli.hpp"
+#include "error.hpp"
+#include "extract_surface.hpp"
+#include "mesh_io.hpp"
+#include "state.hpp"
+
+namespace foldkit::cli {
+
+namespace {
+struct Options {
+  std::string input, output, format, bll_model, hemisphere = "both";
+} opt;
+
+std::string num(double v, const char* f = "%.6g") {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+}  // namespace
+
+ToolSpec spec() {
+  return {"surface-extract", "outer surface of a state, in mm, scaled to the BLL of its GA",
+          "Takes the boundary triangles of the state's tet mesh (outward, vertices compacted) at "
+          "the current positions and scales them isotropically by the zoom = BLL_model(GA) / "
+          "(extent of the surface along the state's long axis), so the surface's BLL equals the "
+          "BLL model at its GA. The BLL model is a post-processing choice: --bll-model picks "
+          "it (so one grown state gives both the Wang and the Tallinen surface); without it, "
+          "the model the grow run recorded in the state (param_bll_model), else wang.\n\n"
+          "--hemisphere left|right (whole brains only) cuts the surface exactly at the state's "
+          "midplane (left = below midplane_offset along midplane_axis, RAS convention) and "
+          "closes the cut with a flat cap in the plane, so the hemisphere is closed (GI, "
+          "SPANGY, volume defined); the zoom stays that of the whole brain.\n\n"
+          "Field data written: GA, t, zoom (mm per model unit), bll_mm, bll_model (0 wang, "
+          "1 tallinen), area_mm2, volume_ml, long_axis_x/_y/_z, hemisphere (0 both, 1 left, "
+          "2 right), cap_area_mm2; point data state_vertex (-1 for cut vertices)."};
+}
+
+void usage(CLI::App& app) {
+  app.add_option("STATE", opt.input, "state .vtu (or .vtk) written by mesh-prep or grow; - = stdin")
+      ->required();
+  app.add_option("-o,--output", opt.output,
+                 "surface file: .vtu .vtk .gii .stl .off by extension; - = stdout (vtu)")
+      ->required();
+  app.add_option("--format", opt.format, "output format overriding the extension (vtu, vtk, ...)");
+  app.add_option("--bll-model", opt.bll_model,
+                 "BLL model for the zoom: wang | tallinen (default: the state's, else wang)")
+      ->check(CLI::IsMember({"wang", "tallinen"}));
+  app.add_option("--hemisphere", opt.hemisphere,
+                 "both | left | right (left/right: whole brains, cut at the midplane and capped)")
+      ->check(CLI::IsMember({"both", "left", "right"}))
+      ->capture_default_str();
+}
+
+void run() {
+  check_output(opt.output);
+  ExtractOptions eo;
+  if (!opt.bll_model.empty()) eo.bll_model = parse_bll_model(opt.bll_model);
+  eo.hemisphere = parse_hemisphere(opt.hemisphere);
+  const State s = read_state(opt.input);
+  const Mesh m = with_context(opt.input, [&] { return extract_surface(s, eo); });
+  with_context("writing " + opt.output, [&] { write_mesh(m, opt.output, opt.format); });
+  info("GA " + num(s.ga, "%.4f") + ": " + std::to_string(m.num_cells()) + " triangles, zoom " +
+       num(m.field("zoom")) + " mm/unit (" + to_string(effective_bll_model(s, eo)) + " BLL " +
+       num(m.field("bll_mm")) + " mm), area " + num(m.field("area_mm2")) + " mm^2, volume " +
+       num(m.field("volume_ml")) + " ml" +
+       (eo.hemisphere == Hemisphere::Both ? std::string()
+                                          : ", " + opt.hemisphere + " hemisphere, cap " +
+                                                num(m.field("cap_area_mm2")) + " mm^2"));
+}
+
+}  // namespace foldkit::cli
