@@ -21,8 +21,11 @@
 namespace foldkit::cli {
 namespace {
 // Default resolution of the default brain (model units). Chosen so that
-// mesh-prep takes a few seconds and the demo (22 -> 34 GW) stays short:
-// see the figures in the report of issue 2 and tests/bench/bench_mesh_prep.sh.
+// mesh-prep takes a few seconds and the demo (22 -> 34 GW) stays short: at
+// 0.05 the mesh has about 46k tets and a = 0.0486, so dt = 0.05 sqrt(rho a^2
+// / K) = 1.09e-4 (rho 0.01, K 5), t(34) = 0.516 takes about 4750 steps, and
+// at 50 ns per tet-step that is about 11 s of force kernel. 0.035 gives about
+// 118k tets (about 40 s); see tests/bench/bench_mesh_prep.sh.
 constexpr double kSurfaceSpacing = 0.05;
 constexpr double kInteriorSpacing = 0.15;
 constexpr double kFineDepth = 0.05;

@@ -3,6 +3,7 @@
 // are analytic (sphere, regular tet) or the study's (58 ml, 59 mm).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "mesh_io.hpp"
 #include "mesh_quality.hpp"
 #include "prepare_state.hpp"
+#include "state.hpp"
 #include "tetrahedralise.hpp"
 
 using namespace foldkit;
@@ -257,6 +259,27 @@ TEST(PrepareState, DefaultBrain) {
   // Deepest point about the half-height of the brain in model units.
   EXPECT_GT(vmax(s.y), 0.3);
   EXPECT_LT(vmax(s.y), 0.7);
+}
+
+TEST(PrepareState, StateFileRoundTrip) {
+  const Meshed m = mesh_brain(0.1);
+  PrepareOptions po;
+  po.hemispheres = 2;
+  const State s = prepare_state(m.V, m.T, po);
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("mesh_prep_rt_" + std::to_string(::getpid()) + ".vtu"))
+                               .string();
+  write_state(s, path);
+  const State r = read_state(path);
+  std::filesystem::remove(path);
+  EXPECT_TRUE((r.X.array() == s.X.array()).all());
+  EXPECT_TRUE((r.tets.array() == s.tets.array()).all());
+  EXPECT_TRUE((r.y.array() == s.y.array()).all());
+  EXPECT_TRUE((r.tet_normal.array() == s.tet_normal.array()).all());
+  EXPECT_EQ(r.mesh_spacing, s.mesh_spacing);
+  EXPECT_EQ(r.maxd, s.maxd);
+  EXPECT_EQ(r.hemispheres, 2);
+  EXPECT_EQ(r.ga, 22.0);
 }
 
 TEST(PrepareState, BasalGrowthMask) {
