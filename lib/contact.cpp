@@ -102,7 +102,7 @@ void Contact::rebuild(const Points& anchor) {
     hi.row(t) = p0.cwiseMax(p1).cwiseMax(p2);
     extent_sum += (hi.row(t) - lo.row(t)).maxCoeff();
   }
-  const double cell = std::max(2.0 * hs_, nf > 0 ? extent_sum / static_cast<double>(nf) : 0.0);
+  const double cell = std::max(3.0 * hs_, nf > 0 ? extent_sum / static_cast<double>(nf) : 0.0);
   const SpatialHash grid(lo, hi, cell);
 
   const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(surface_nodes_.size());

@@ -24,8 +24,8 @@
 // each triangle is binned into every cell its bounding box overlaps and a node
 // queries the cells overlapping the cube [p - hs, p + hs], which finds every
 // pair for any cell width and any triangle size. The width is the larger of
-// 2 hs and the mean triangle bounding-box extent: at most 8 cells per query,
-// few triangles per cell.
+// 3 hs and the mean triangle bounding-box extent: at most 8 cells per query,
+// few triangles per cell (2 hs to 4 hs measured within 20% of each other).
 //
 // Midplane (hemispheres = 2 only): a surface node whose reference position
 // lies more than 0.5 a to one side of the plane x[axis] = offset, and that is

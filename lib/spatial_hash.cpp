@@ -46,27 +46,42 @@ SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell) {
     total += count;
   }
 
-  std::vector<std::pair<std::int64_t, int>> entry;
-  entry.reserve(total);
-  for (Eigen::Index b = 0; b < nb; ++b) {
-    const std::int32_t* l = &lo_[3 * static_cast<std::size_t>(b)];
-    const std::int32_t* h = &hi_c[3 * static_cast<std::size_t>(b)];
-    for (std::int64_t iz = l[2]; iz <= h[2]; ++iz)
-      for (std::int64_t iy = l[1]; iy <= h[1]; ++iy)
-        for (std::int64_t ix = l[0]; ix <= h[0]; ++ix)
-          entry.emplace_back((iz * n_[1] + iy) * n_[0] + ix, static_cast<int>(b));
-  }
-  std::sort(entry.begin(), entry.end());
-
-  box_.resize(entry.size());
-  for (std::size_t e = 0; e < entry.size(); ++e) {
-    box_[e] = entry[e].second;
-    if (e == 0 || entry[e].first != entry[e - 1].first) {
-      keys_.push_back(entry[e].first);
+  auto each_entry = [&](auto&& emit) {
+    for (Eigen::Index b = 0; b < nb; ++b) {
+      const std::int32_t* l = &lo_[3 * static_cast<std::size_t>(b)];
+      const std::int32_t* h = &hi_c[3 * static_cast<std::size_t>(b)];
+      for (std::int64_t iz = l[2]; iz <= h[2]; ++iz)
+        for (std::int64_t iy = l[1]; iy <= h[1]; ++iy)
+          for (std::int64_t ix = l[0]; ix <= h[0]; ++ix)
+            emit((iz * n_[1] + iy) * n_[0] + ix, static_cast<int>(b));
+    }
+  };
+  auto push = [&](std::int64_t key, int b, std::size_t e) {
+    box_[e] = b;
+    if (keys_.empty() || keys_.back() != key) {
+      keys_.push_back(key);
       start_.push_back(e);
     }
+  };
+  box_.resize(total);
+  if (n_[0] * n_[1] * n_[2] <= (std::int64_t{1} << 32)) {
+    // Common case: (key, box) packed in one word sorts about twice as fast.
+    std::vector<std::uint64_t> entry;
+    entry.reserve(total);
+    each_entry([&](std::int64_t key, int b) {
+      entry.push_back(static_cast<std::uint64_t>(key) << 32 | static_cast<std::uint32_t>(b));
+    });
+    std::sort(entry.begin(), entry.end());
+    for (std::size_t e = 0; e < entry.size(); ++e)
+      push(static_cast<std::int64_t>(entry[e] >> 32), static_cast<int>(entry[e] & 0xffffffffu), e);
+  } else {
+    std::vector<std::pair<std::int64_t, int>> entry;
+    entry.reserve(total);
+    each_entry([&](std::int64_t key, int b) { entry.emplace_back(key, b); });
+    std::sort(entry.begin(), entry.end());
+    for (std::size_t e = 0; e < entry.size(); ++e) push(entry[e].first, entry[e].second, e);
   }
-  start_.push_back(entry.size());
+  start_.push_back(total);
 }
 
 }  // namespace foldkit

@@ -178,6 +178,34 @@ TEST(SpatialHash, ReportsEveryOverlappingBoxOnce) {
   }
 }
 
+TEST(SpatialHash, HugeSparseGridUsesWideKeys) {
+  // 2000^3 cells: more keys than fit the packed 32-bit path.
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(0, 10), s(0, 0.012);
+  const int nb = 400;
+  Points lo(nb, 3), hi(nb, 3);
+  for (int b = 0; b < nb; ++b)
+    for (int k = 0; k < 3; ++k) {
+      lo(b, k) = u(rng);
+      hi(b, k) = lo(b, k) + s(rng);
+    }
+  const SpatialHash grid(lo, hi, 0.005);
+  for (int q = 0; q < nb; ++q) {
+    const Eigen::RowVector3d qlo = lo.row(q).array() - 0.004, qhi = lo.row(q).array() + 0.004;
+    std::vector<int> got;
+    grid.query(qlo, qhi, [&](int b) { got.push_back(b); });
+    std::sort(got.begin(), got.end());
+    EXPECT_TRUE(std::binary_search(got.begin(), got.end(), q));
+    for (int b = 0; b < nb; ++b) {
+      const bool overlap =
+          (lo.row(b).array() <= qhi.array()).all() && (hi.row(b).array() >= qlo.array()).all();
+      if (overlap) {
+        EXPECT_TRUE(std::binary_search(got.begin(), got.end(), b));
+      }
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------
 // Proximity lists
 
