@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <Eigen/Geometry>
+
 #include <array>
 #include <cmath>
 #include <map>
@@ -144,6 +146,23 @@ TEST(Rasterise, ViewPresetsFollowTheAnatomicalAxes) {
   EXPECT_NE(dor.at(50, 50)[0], 0);  // anterior up, left hemisphere on the image's left
   Image ven = rasterise(H, F, fixed(View::Ventral, 0.2), flat_options(200, 200));
   EXPECT_NE(ven.at(150, 50)[0], 0);
+}
+
+TEST(Rasterise, RasAxesPutAnteriorOnY) {
+  // RAS: left is -x, so the lateral (left) camera looks along +x; anterior
+  // (+y) is on the image's left, i.e. right = -y.
+  Camera c = view_camera(View::Lateral, 0, 0, Axes::Ras);
+  EXPECT_NEAR(c.forward.x(), 1, 1e-12);
+  EXPECT_NEAR(c.right.y(), -1, 1e-12);
+  EXPECT_NEAR(c.up.z(), 1, 1e-12);
+  Camera d = view_camera(View::Dorsal, 0, 0, Axes::Ras);
+  EXPECT_NEAR(d.up.y(), 1, 1e-12);
+  EXPECT_NEAR(d.right.x(), 1, 1e-12);  // subject's right on the image's right
+  // Orbiting keeps the frame orthonormal and right-handed.
+  Camera e = view_camera(View::Frontal, 30, 20);
+  EXPECT_NEAR(e.right.cross(e.up).dot(-e.forward), 1, 1e-12);
+  EXPECT_NEAR(e.right.dot(e.up), 0, 1e-12);
+  EXPECT_THROW(parse_axes("lps"), UsageError);
 }
 
 TEST(Rasterise, FitCameraFramesTheSurfaceWithTheMargin) {
