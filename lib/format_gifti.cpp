@@ -137,6 +137,14 @@ GiftiArray decode(const XmlNode& da) {
   std::string_view text = data ? data->text : std::string_view();
   const std::string* enc_attr = da.attribute("Encoding");
   const std::string enc = enc_attr ? *enc_attr : "ASCII";
+  // Refuse sizes the data cannot hold before allocating for them.
+  const double room = enc == "ASCII"              ? text.size() / 2.0 + 1
+                      : enc == "Base64Binary"     ? text.size() * 0.75 / t->size + 1
+                      : enc == "GZipBase64Binary" ? text.size() * 0.75 * 1100 / t->size + 1024
+                                                  : 0;
+  if (enc != "ExternalFileBinary" && count > 1000000 && static_cast<double>(count) > room)
+    throw Error("dimensions claim " + std::to_string(count) + " values, more than the " +
+                std::to_string(text.size()) + " characters of data can hold");
   std::vector<double> raw;
   raw.reserve(static_cast<std::size_t>(count));
   if (enc == "ASCII") {

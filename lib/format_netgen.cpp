@@ -75,6 +75,11 @@ Mesh read(const std::string& bytes, const std::string&) {
   bool present;
   Mesh m;
   const long long nn = read_count(in, tok, "vertex", false, present);
+  // Each line takes at least 6 bytes ("0 0 0\n"): refuse large counts the
+  // file cannot hold before allocating for them.
+  if (nn > 1000000 && nn > static_cast<long long>(bytes.size() / 6))
+    throw Error("file truncated: " + std::to_string(nn) + " vertices announced in " +
+                std::to_string(bytes.size()) + " bytes");
   m.points.resize(nn, 3);
   for (long long i = 0; i < nn; ++i) {
     if (!in.next(tok))
@@ -103,6 +108,9 @@ Mesh read(const std::string& bytes, const std::string&) {
     return static_cast<int>(v - 1);
   };
   const long long ne = read_count(in, tok, "tetrahedron", false, present);
+  if (ne > 1000000 && ne > static_cast<long long>(bytes.size() / 8))
+    throw Error("file truncated: " + std::to_string(ne) + " tetrahedra announced in " +
+                std::to_string(bytes.size()) + " bytes");
   m.cells.resize(ne, 4);
   std::vector<double> domain(static_cast<std::size_t>(ne), 1.0);
   bool all_one = true;

@@ -37,6 +37,10 @@ Mesh read(const std::string& bytes, const std::string&) {
   const long long nv = count("vertex count");
   const long long nf = count("face count");
   count("edge count");
+  if ((nv > 1000000 || nf > 1000000) && (nv > static_cast<long long>(bytes.size() / 6) ||
+                                         nf > static_cast<long long>(bytes.size() / 8)))
+    throw Error("file truncated: " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                " faces announced in " + std::to_string(bytes.size()) + " bytes");
   Mesh m;
   m.points.resize(nv, 3);
   for (long long i = 0; i < nv; ++i)

@@ -139,7 +139,7 @@ class Reader {
     Mesh m;
     std::string dataset;
     std::vector<double> cell_types;
-    std::vector<std::vector<int>> cells;  // per cell vertex list
+    std::vector<std::vector<double>> cells;  // per cell vertex list
     bool have_cells = false, have_points = false;
     enum { kNone, kPoint, kCell } attr = kNone;
     std::size_t attr_count = 0;
@@ -255,7 +255,7 @@ class Reader {
         throw Error("CELL_TYPES lists " + std::to_string(cell_types.size()) + " cells, CELLS " +
                     std::to_string(cells.size()));
       for (std::size_t c = 0; c < cell_types.size(); ++c) {
-        int t = static_cast<int>(cell_types[c]);
+        int t = cell_types[c] >= 0 && cell_types[c] < 256 ? static_cast<int>(cell_types[c]) : -1;
         if (t != kVtkTetra && t != kVtkTriangle)
           throw Error("cell " + std::to_string(c) + " has VTK cell type " + std::to_string(t) +
                       "; only triangles (5) and tetrahedra (10) are supported");
@@ -273,11 +273,11 @@ class Reader {
                     " vertices, expected " + std::to_string(k) +
                     (dataset == "POLYDATA" ? " (only triangle polygons are supported)" : ""));
       for (int j = 0; j < k; ++j) {
-        int v = cells[c][j];
-        if (v < 0 || v >= npts)
-          throw Error("cell " + std::to_string(c) + " refers to vertex " + std::to_string(v) +
+        const double v = cells[c][j];
+        if (!(v >= 0 && v < static_cast<double>(npts)))
+          throw Error("cell " + std::to_string(c) + " refers to vertex " + format_number(v) +
                       ", out of range [0, " + std::to_string(npts) + ")");
-        m.cells(static_cast<Eigen::Index>(c), j) = v;
+        m.cells(static_cast<Eigen::Index>(c), j) = static_cast<int>(v);
       }
     }
     return m;
@@ -315,8 +315,11 @@ class Reader {
     if (!vtk_type(type, t) || t.size == 0)
       throw Error("line " + std::to_string(tok_.line()) + ": unsupported data type '" + type +
                   "' of " + what);
-    std::vector<double> v(n);
     if (!binary_) {
+      if (n > bytes_.size() / 2 + 1)
+        throw Error("file truncated: " + what + " needs " + std::to_string(n) +
+                    " values, the file has " + std::to_string(bytes_.size()) + " bytes");
+      std::vector<double> v(n);
       for (std::size_t i = 0; i < n; ++i) {
         std::string_view s = tok_.next();
         if (s.empty())
@@ -331,11 +334,12 @@ class Reader {
     tok_.skip_line();  // binary data starts after the keyword line
     const std::size_t start = tok_.offset();
     const std::size_t nbytes = n * static_cast<std::size_t>(t.size);
-    if (start + nbytes > bytes_.size())
+    if (n > bytes_.size() || start + nbytes > bytes_.size())
       throw Error("file truncated: binary " + what + " needs " + std::to_string(nbytes) +
                   " bytes, " + std::to_string(bytes_.size() - std::min(start, bytes_.size())) +
                   " left");
     const auto* p = reinterpret_cast<const std::uint8_t*>(bytes_.data()) + start;
+    std::vector<double> v(n);
     for (std::size_t i = 0; i < n; ++i) v[i] = big_endian_value(p + i * t.size, t);
     skip_binary(start + nbytes);
     return v;
@@ -343,10 +347,10 @@ class Reader {
   // Line numbers after binary blocks count the newline bytes inside them;
   // messages about binary files rarely need lines.
   void skip_binary(std::size_t end) { tok_.set_offset(end); }
-  std::vector<std::vector<int>> cell_lists(const std::string& key) {
+  std::vector<std::vector<double>> cell_lists(const std::string& key) {
     long long a = count("cell count");
     long long b = count("index count");
-    std::vector<std::vector<int>> out;
+    std::vector<std::vector<double>> out;
     if (version_ >= 5.0) {
       // OFFSETS a values, CONNECTIVITY b values; a = #cells + 1.
       std::string kw = upper(tok_.expect("OFFSETS"));
@@ -357,6 +361,8 @@ class Reader {
       auto conn =
           values(static_cast<std::size_t>(b), std::string(tok_.expect("type")), "CONNECTIVITY");
       for (long long c = 0; c + 1 < a; ++c) {
+        if (!(off[c] >= 0 && off[c + 1] >= off[c] && off[c + 1] <= double(conn.size())))
+          throw Error(key + ": offsets of cell " + std::to_string(c) + " are out of range");
         auto s = static_cast<std::size_t>(off[c]), e = static_cast<std::size_t>(off[c + 1]);
         if (e < s || e > conn.size())
           throw Error(key + ": offsets of cell " + std::to_string(c) + " are out of range");
@@ -370,7 +376,10 @@ class Reader {
       if (i >= flat.size())
         throw Error(key + ": list ends after " + std::to_string(c) + " of " + std::to_string(a) +
                     " cells");
-      auto n = static_cast<std::size_t>(flat[i++]);
+      const double nd = flat[i++];
+      if (!(nd >= 0 && nd <= double(flat.size())))
+        throw Error(key + ": cell " + std::to_string(c) + " has a bad vertex count");
+      auto n = static_cast<std::size_t>(nd);
       if (i + n > flat.size())
         throw Error(key + ": cell " + std::to_string(c) + " runs past the index list");
       out.emplace_back(flat.begin() + static_cast<long>(i),

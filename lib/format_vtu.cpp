@@ -230,7 +230,7 @@ class ByteSource {
     if (pos_ + n > raw_->size())
       throw Error("appended data truncated: needed " + std::to_string(n) + " bytes at offset " +
                   std::to_string(pos_) + ", file has " + std::to_string(raw_->size()));
-    std::memcpy(out, raw_->data() + pos_, n);
+    if (n) std::memcpy(out, raw_->data() + pos_, n);
     pos_ += n;
   }
 
@@ -293,12 +293,16 @@ std::vector<std::uint8_t> read_binary_payload(ByteSource& src, const Context& ct
   std::uint64_t total = nblocks == 0 ? 0 : (nblocks - 1) * block + last;
   if (total > limit) throw Error("compression header claims an implausible size");
   std::vector<std::uint8_t> out;
-  out.reserve(total);
+  out.reserve(std::min<std::uint64_t>(total, 1u << 26));
   std::vector<std::uint8_t> cbuf;
   for (std::uint64_t b = 0; b < nblocks; ++b) {
     cbuf.resize(sizes[b]);
     src.read(cbuf.data(), cbuf.size());
     std::uint64_t expect = (b + 1 == nblocks) ? last : block;
+    // zlib cannot expand data more than about 1032 times.
+    if (expect > sizes[b] * 1100 + 1024)
+      throw Error("compression header: block " + std::to_string(b) + " of " +
+                  std::to_string(sizes[b]) + " bytes cannot inflate to " + std::to_string(expect));
     auto d = with_context("block " + std::to_string(b),
                           [&] { return zlib_uncompress(cbuf.data(), cbuf.size(), expect); });
     out.insert(out.end(), d.begin(), d.end());
@@ -356,7 +360,7 @@ Decoded decode_array(const XmlNode& da, const Context& ctx, const std::string& l
       std::size_t n = bytes.size() / static_cast<std::size_t>(ti.size);
       r.values.resize(n);
       if (type == "Float64" && !ctx.swap) {
-        std::memcpy(r.values.data(), bytes.data(), bytes.size());
+        if (!bytes.empty()) std::memcpy(r.values.data(), bytes.data(), bytes.size());
       } else {
         for (std::size_t i = 0; i < n; ++i)
           r.values[i] = scalar_at(bytes.data() + i * ti.size, ti, ctx.swap);
@@ -470,6 +474,10 @@ Mesh read(const std::string& bytes, const std::string& /*source*/) {
     const XmlNode* pda = points->child("DataArray");
     if (!pda) throw Error("<Points> has no DataArray");
     Decoded p = decode_array(*pda, ctx, "Points");
+    // Some writers omit NumberOfComponents on Points.
+    if (p.components == 1 && !pda->attribute("NumberOfComponents") &&
+        p.values.size() == static_cast<std::size_t>(npts) * 3)
+      p.components = 3;
     if (p.components != 3)
       throw Error("Points have " + std::to_string(p.components) + " components, expected 3");
     check_tuples(p, static_cast<std::size_t>(npts), "Points");
@@ -499,9 +507,10 @@ Mesh read(const std::string& bytes, const std::string& /*source*/) {
     check_tuples(types, static_cast<std::size_t>(ncells), "types");
     int k = 3;
     if (ncells > 0) {
-      const int t0 = static_cast<int>(types.values[0]);
+      const int t0 = types.values[0] == kVtkTetra ? kVtkTetra : kVtkTriangle;
       for (long long c = 0; c < ncells; ++c) {
-        const int t = static_cast<int>(types.values[c]);
+        const double tv = types.values[c];
+        const int t = tv >= 0 && tv < 256 ? static_cast<int>(tv) : -1;
         if (t != kVtkTetra && t != kVtkTriangle)
           throw Error("cell " + std::to_string(c) + " has VTK cell type " + std::to_string(t) +
                       "; only triangles (5) and tetrahedra (10) are supported");
