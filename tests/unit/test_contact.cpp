@@ -467,7 +467,6 @@ TEST(Contact, SameBytesForAnyThreadCount) {
   };
   Contact c1(s.faces, s.x.rows(), s.a, 5.0, 2, 0, 0.5, s.x);
   Contact c2(s.faces, s.x.rows(), s.a, 5.0, 2, 0, 0.5, s.x);
-  Points x_moved = s.x;
   const Points F1 = run(1, c1), F2 = run(2, c2);
   omp_set_num_threads(omp_get_num_procs());
   ASSERT_GT(c1.active_pairs(s.x), 1000u);
