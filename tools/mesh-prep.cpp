@@ -5,6 +5,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "atomic_file.hpp"
 #include "check_closed_surface.hpp"
@@ -67,8 +68,9 @@ ToolSpec spec() {
           "tet normals, mesh spacing a, growth mask, hemispheres; writes the state at GA 22.\n"
           "Units: lengths in model units; '-mm' options use the published convention of the "
           "thicknesses: 1 model unit = 59 mm (the BLL at 22 GW), so a spacing in mm compares "
-          "directly with the cortical thickness Hi in mm. The surface of a state at GA 22 "
-          "zoomed to BLL 59 mm is smaller by the factor BLL(model)/1 (about 2).\n"
+          "directly with the cortical thickness Hi in mm. (A brain normalised this way is about 2 "
+          "model units long, so at its zoom to BLL 59 mm one model unit is about 29.5 mm of the "
+          "output surface: the published convention, kept as is.)\n"
           "Input surfaces are in their own units; spacings are converted with the surface's "
           "largest half-extent (model = input / maxd)."};
 }
@@ -130,7 +132,10 @@ void usage(CLI::App& app) {
 void run() {
   const auto start = std::chrono::steady_clock::now();
   check_output(g_output);
-  if (!g_report.empty() && g_report != g_output) check_output(g_report);
+  if (!g_report.empty()) {
+    if (g_report == g_output) throw UsageError("--report and -o name the same file");
+    check_output(g_report);
+  }
   if (!g_input.empty() && g_half) throw UsageError("--half applies to the default brain only");
   const int axis = parse_axis(g_midplane_axis);
 
@@ -188,8 +193,22 @@ void run() {
     } else {
       if (g_opt_surface->count() || g_opt_surface_mm->count())
         warn("INPUT is a tet mesh, used as is: spacing options are ignored");
-      V = m.points;
-      T = m.cells;
+      // Nodes no tet uses (some exported meshes keep them) would float free
+      // in the simulation: drop them, keeping the others' order.
+      std::vector<int> id(static_cast<std::size_t>(m.num_points()), -1);
+      for (Eigen::Index i = 0; i < m.cells.size(); ++i) id[m.cells.data()[i]] = 0;
+      int n = 0;
+      for (int& k : id)
+        if (k == 0) k = n++;
+      if (n < m.num_points())
+        warn(g_input + ": dropping " + std::to_string(m.num_points() - n) +
+             " nodes used by no tetrahedron");
+      V.resize(n, 3);
+      for (Eigen::Index i = 0; i < m.num_points(); ++i)
+        if (id[i] >= 0) V.row(id[i]) = m.points.row(i);
+      T.resize(m.num_cells(), 4);
+      for (Eigen::Index t = 0; t < m.num_cells(); ++t)
+        for (int k = 0; k < 4; ++k) T(t, k) = id[m.cells(t, k)];
     }
   }
 

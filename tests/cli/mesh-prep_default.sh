@@ -31,7 +31,10 @@ for k in ("tet_normal", "growth_mask"):
     assert k in m.cell_data, k
 PY
 fi
-"$BIN/mesh-prep" -q -o state2.vtu
-cmp state.vtu state2.vtu || fail "two runs differ"
-"$BIN/mesh-prep" -q --threads 1 -o state3.vtu
-cmp state.vtu state3.vtu || fail "--threads 1 differs"
+# Determinism (a coarser mesh keeps the test short): same bytes on a rerun
+# and for any --threads.
+"$BIN/mesh-prep" -q --surface-spacing 0.08 -o a.vtu
+"$BIN/mesh-prep" -q --surface-spacing 0.08 -o b.vtu
+cmp a.vtu b.vtu || fail "two runs differ"
+"$BIN/mesh-prep" -q --surface-spacing 0.08 --threads 1 -o c.vtu
+cmp a.vtu c.vtu || fail "--threads 1 differs"
