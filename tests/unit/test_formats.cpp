@@ -14,6 +14,8 @@
 #include "orientation.hpp"
 #include "zlib_codec.hpp"
 
+#include <zlib.h>
+
 using namespace foldkit;
 
 namespace {
@@ -111,6 +113,24 @@ TEST(Zlib, RoundTripAndErrors) {
   std::vector<std::uint8_t> bad = c;
   bad[0] = 0x12;
   expect_error([&] { zlib_uncompress(bad.data(), bad.size()); }, "zlib");
+}
+
+TEST(Zlib, InflatesGzipStreams) {
+  // GIFTI writers differ: nibabel writes zlib streams, others real gzip.
+  const std::string s = "GZipBase64Binary data, gzip flavour";
+  z_stream z{};
+  ASSERT_EQ(deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY), Z_OK);
+  std::vector<unsigned char> out(256);
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(s.data()));
+  z.avail_in = static_cast<uInt>(s.size());
+  z.next_out = out.data();
+  z.avail_out = static_cast<uInt>(out.size());
+  ASSERT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  ASSERT_EQ(out[0], 0x1f);  // gzip magic
+  auto d = zlib_uncompress(out.data(), out.size(), s.size());
+  EXPECT_EQ(std::string(d.begin(), d.end()), s);
 }
 
 // ------------------------------------------------------------------ orientation
