@@ -243,10 +243,10 @@ Image rasterise(const Points& V, const Tris& F, const Camera& cam, const RenderO
   // of the viewer (key, with a highlight) and a weaker fill from the right
   // and below, so that no face turned from the key is flat black.
   const Eigen::Vector3d toward_viewer = -cam.forward;
-  const Eigen::Vector3d key = (toward_viewer + 0.6 * cam.up - 0.45 * cam.right).normalized();
+  const Eigen::Vector3d key = (toward_viewer + 0.85 * cam.up - 0.6 * cam.right).normalized();
   const Eigen::Vector3d fill = (0.6 * toward_viewer + 0.8 * cam.right - 0.25 * cam.up).normalized();
   const Eigen::Vector3d half = (key + toward_viewer).normalized();
-  const double k_amb = 0.10, k_key = 0.80, k_fill = 0.22, k_spec = 0.12, shininess = 30;
+  const double k_amb = 0.10, k_key = 0.85, k_fill = 0.18, k_spec = 0.10, shininess = 24;
 
   // Crease darkening: a sample deeper than both partners of an opposite pair
   // of neighbours sits in a valley. Pairs cancel on planes at any slope.

@@ -158,6 +158,9 @@ void run() {
   ColorMapKind kind = ColorMapKind::Diverging;
   double lo = 0, hi = 1;
   if (!color_by.empty()) {
+    if (!m.point_data.count(color_by) && m.cell_data.count(color_by))
+      throw Error(input + ": '" + color_by +
+                  "' is a cell array; --color-by draws point arrays only");
     const DataArray& a =
         with_context(input, [&]() -> const DataArray& { return m.point_array(color_by, 1); });
     if (colormap_name == "auto") {
