@@ -268,90 +268,85 @@ Image rasterise(const Points& V, const Tris& F, const Camera& cam, const RenderO
     lin_colors[i] = {srgb_to_linear(colors[i].r), srgb_to_linear(colors[i].g),
                      srgb_to_linear(colors[i].b)};
 
-  std::vector<float> shaded(3 * ns);
-#pragma omp parallel for schedule(dynamic, 8)
-  for (int y = 0; y < fr.h; ++y) {
-    for (int x = 0; x < fr.w; ++x) {
-      const std::size_t s = static_cast<std::size_t>(y) * fr.w + x;
-      const int t = fr.tri[s];
-      Rgb out = bg;
-      if (t >= 0) {
-        const float* b = &fr.bary[3 * s];
-        Eigen::Vector3d n = b[0] * vn[F(t, 0)] + b[1] * vn[F(t, 1)] + b[2] * vn[F(t, 2)];
-        Eigen::Vector3d nf_ = fn[t];
-        if (nf_.dot(toward_viewer) < 0) n = -n, nf_ = -nf_;  // back side seen
-        double l = n.norm();
-        n = l > 0 ? Eigen::Vector3d(n / l) : nf_;
-        Rgb c = base;
-        if (!lin_colors.empty()) {
-          if (nearest) {
-            int k = (b[0] >= b[1] && b[0] >= b[2]) ? 0 : (b[1] >= b[2] ? 1 : 2);
-            c = lin_colors[F(t, k)];
-          } else {
-            const Rgb &c0 = lin_colors[F(t, 0)], &c1 = lin_colors[F(t, 1)],
-                      &c2 = lin_colors[F(t, 2)];
-            c = {b[0] * c0.r + b[1] * c1.r + b[2] * c2.r, b[0] * c0.g + b[1] * c1.g + b[2] * c2.g,
-                 b[0] * c0.b + b[1] * c1.b + b[2] * c2.b};
-          }
+  // Shading of one sample (linear light); called from the box filter so no
+  // full-resolution colour buffer is needed.
+  auto shade = [&](int x, int y) -> Rgb {
+    const std::size_t s = static_cast<std::size_t>(y) * fr.w + x;
+    const int t = fr.tri[s];
+    Rgb out = bg;
+    if (t >= 0) {
+      const float* b = &fr.bary[3 * s];
+      Eigen::Vector3d n = b[0] * vn[F(t, 0)] + b[1] * vn[F(t, 1)] + b[2] * vn[F(t, 2)];
+      Eigen::Vector3d nf_ = fn[t];
+      if (nf_.dot(toward_viewer) < 0) n = -n, nf_ = -nf_;  // back side seen
+      double l = n.norm();
+      n = l > 0 ? Eigen::Vector3d(n / l) : nf_;
+      Rgb c = base;
+      if (!lin_colors.empty()) {
+        if (nearest) {
+          int k = (b[0] >= b[1] && b[0] >= b[2]) ? 0 : (b[1] >= b[2] ? 1 : 2);
+          c = lin_colors[F(t, k)];
+        } else {
+          const Rgb &c0 = lin_colors[F(t, 0)], &c1 = lin_colors[F(t, 1)], &c2 = lin_colors[F(t, 2)];
+          c = {b[0] * c0.r + b[1] * c1.r + b[2] * c2.r, b[0] * c0.g + b[1] * c1.g + b[2] * c2.g,
+               b[0] * c0.b + b[1] * c1.b + b[2] * c2.b};
         }
-        double occ = 0;
-        if (o.ambient_occlusion > 0) {
-          const double z = fr.depth[s];
-          double sum = 0;
-          int cnt = 0;
-          for (double rf : radii) {
-            const double r = rf * ao_px, r_mm = rf * ao_mm;
-            for (int k = 0; k < kDirs; ++k) {
-              // A per-sample turn of the pattern (a fixed function of x, y)
-              // trades banding for fine noise that the box filter averages.
-              const double jitter = (M_PI / kDirs) * ((x * 7 + y * 13) % 9) / 9.0;
-              const double ca = std::cos(jitter), sa = std::sin(jitter);
-              const double ux = dir_x[k] * ca - dir_y[k] * sa, uy = dir_x[k] * sa + dir_y[k] * ca;
-              int dx = static_cast<int>(std::lround(ux * r)),
-                  dy = static_cast<int>(std::lround(uy * r));
-              int xa = x + dx, ya = y + dy, xb = x - dx, yb = y - dy;
-              if (xa < 0 || ya < 0 || xa >= fr.w || ya >= fr.h || xb < 0 || yb < 0 || xb >= fr.w ||
-                  yb >= fr.h)
-                continue;
-              double za = fr.depth[static_cast<std::size_t>(ya) * fr.w + xa];
-              double zb = fr.depth[static_cast<std::size_t>(yb) * fr.w + xb];
-              ++cnt;
-              if (!std::isfinite(za) || !std::isfinite(zb)) continue;
-              double da = z - za, db = z - zb;  // > 0: neighbour nearer
-              // Far-apart depths are different surfaces (silhouettes), not a valley.
-              if (std::fabs(da) > 3 * r_mm || std::fabs(db) > 3 * r_mm) continue;
-              // Concavity as a slope (depth over distance): facet kinks of a
-              // coarse mesh stay below the threshold, sulci (slopes near 1) do not.
-              const double slope = 0.5 * (da + db) / std::max(r_mm, 1e-12);
-              const double u = std::clamp((slope - 0.05) / (0.45 - 0.05), 0.0, 1.0);
-              sum += u * u * (3 - 2 * u);
-            }
-          }
-          occ = cnt ? o.ambient_occlusion * std::min(1.0, 2.0 * sum / cnt) : 0;
-        }
-        const double vis = 1 - occ;
-        const double dk = std::max(0.0, n.dot(key)), df = std::max(0.0, n.dot(fill));
-        const double diffuse = k_amb * vis + (k_key * dk + k_fill * df) * (0.3 + 0.7 * vis);
-        const double spec = k_spec * std::pow(std::max(0.0, n.dot(half)), shininess) * vis;
-        out = {c.r * diffuse + spec, c.g * diffuse + spec, c.b * diffuse + spec};
       }
-      shaded[3 * s] = static_cast<float>(out.r);
-      shaded[3 * s + 1] = static_cast<float>(out.g);
-      shaded[3 * s + 2] = static_cast<float>(out.b);
+      double occ = 0;
+      if (o.ambient_occlusion > 0) {
+        const double z = fr.depth[s];
+        double sum = 0;
+        int cnt = 0;
+        for (double rf : radii) {
+          const double r = rf * ao_px, r_mm = rf * ao_mm;
+          for (int k = 0; k < kDirs; ++k) {
+            // A per-sample turn of the pattern (a fixed function of x, y)
+            // trades banding for fine noise that the box filter averages.
+            const double jitter = (M_PI / kDirs) * ((x * 7 + y * 13) % 9) / 9.0;
+            const double ca = std::cos(jitter), sa = std::sin(jitter);
+            const double ux = dir_x[k] * ca - dir_y[k] * sa, uy = dir_x[k] * sa + dir_y[k] * ca;
+            int dx = static_cast<int>(std::lround(ux * r)),
+                dy = static_cast<int>(std::lround(uy * r));
+            int xa = x + dx, ya = y + dy, xb = x - dx, yb = y - dy;
+            if (xa < 0 || ya < 0 || xa >= fr.w || ya >= fr.h || xb < 0 || yb < 0 || xb >= fr.w ||
+                yb >= fr.h)
+              continue;
+            double za = fr.depth[static_cast<std::size_t>(ya) * fr.w + xa];
+            double zb = fr.depth[static_cast<std::size_t>(yb) * fr.w + xb];
+            ++cnt;
+            if (!std::isfinite(za) || !std::isfinite(zb)) continue;
+            double da = z - za, db = z - zb;  // > 0: neighbour nearer
+            // Far-apart depths are different surfaces (silhouettes), not a valley.
+            if (std::fabs(da) > 3 * r_mm || std::fabs(db) > 3 * r_mm) continue;
+            // Concavity as a slope (depth over distance): facet kinks of a
+            // coarse mesh stay below the threshold, sulci (slopes near 1) do not.
+            const double slope = 0.5 * (da + db) / std::max(r_mm, 1e-12);
+            const double u = std::clamp((slope - 0.05) / (0.45 - 0.05), 0.0, 1.0);
+            sum += u * u * (3 - 2 * u);
+          }
+        }
+        occ = cnt ? o.ambient_occlusion * std::min(1.0, 2.0 * sum / cnt) : 0;
+      }
+      const double vis = 1 - occ;
+      const double dk = std::max(0.0, n.dot(key)), df = std::max(0.0, n.dot(fill));
+      const double diffuse = k_amb * vis + (k_key * dk + k_fill * df) * (0.3 + 0.7 * vis);
+      const double spec = k_spec * std::pow(std::max(0.0, n.dot(half)), shininess) * vis;
+      out = {c.r * diffuse + spec, c.g * diffuse + spec, c.b * diffuse + spec};
     }
-  }
+    return out;
+  };
 
   // Box filter down to the output size, in linear light.
   Image im(o.width, o.height, 3);
   const double inv = 1.0 / (ss * ss);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 4)
   for (int y = 0; y < o.height; ++y)
     for (int x = 0; x < o.width; ++x) {
       double acc[3] = {0, 0, 0};
       for (int j = 0; j < ss; ++j)
         for (int i = 0; i < ss; ++i) {
-          const std::size_t s = static_cast<std::size_t>(y * ss + j) * fr.w + (x * ss + i);
-          for (int k = 0; k < 3; ++k) acc[k] += shaded[3 * s + k];
+          const Rgb c = shade(x * ss + i, y * ss + j);
+          acc[0] += c.r, acc[1] += c.g, acc[2] += c.b;
         }
       std::uint8_t* px = im.at(x, y);
       for (int k = 0; k < 3; ++k)
