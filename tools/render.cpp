@@ -20,7 +20,7 @@ std::string input, output, view_name = "lateral", axes_name = "foldkit", color_b
 std::string background = "white", surface_color = "#ccc4b8";
 std::vector<double> range;
 int width = 800, height = 600, supersample = 3, font_scale = 0;
-double zoom = 1, fixed_scale = 0, azimuth = 0, elevation = 0, ao = 0.7, clip_quantile = 0.98;
+double zoom = 1, fixed_scale = 0, azimuth = 0, elevation = 0, ao = 0.7, clip_quantile = 0.95;
 double scale_bar_mm = 0;
 bool colorbar = false;
 
@@ -64,7 +64,7 @@ ToolSpec spec() {
           "ventral = from below, frontal = from the front, occipital = from behind.\n"
           "The surface fills the frame by default; --fixed-scale draws a series (e.g. a growing "
           "brain) at one scale. --color-by colours by a point array: signed data with a "
-          "blue-white-red map and a symmetric range clipping the top 2% of |values|, integer "
+          "blue-white-red map and a symmetric range clipping the top 5% of |values|, integer "
           "labels (SPANGY dominant_band) with a categorical map (light = positive/gyral, dark = "
           "negative/sulcal, hue = |band|). Output bytes do not depend on --threads."};
 }
