@@ -22,10 +22,10 @@ double hemisphere(double x, double y_local, double z, const DefaultBrainShape& s
 }  // namespace
 
 double default_brain_implicit(const Eigen::Vector3d& p, const DefaultBrainShape& s) {
-  const double right = hemisphere(p.x(), p.y() - s.hemisphere_offset, p.z(), s);
-  if (s.half) return -smin(-right, p.y(), s.blend);
-  const double left = hemisphere(p.x(), -p.y() - s.hemisphere_offset, p.z(), s);
-  return smin(right, left, s.blend);
+  const double left = hemisphere(p.x(), p.y() - s.hemisphere_offset, p.z(), s);
+  if (s.half) return -smin(-left, p.y(), s.blend);
+  const double right = hemisphere(p.x(), -p.y() - s.hemisphere_offset, p.z(), s);
+  return smin(left, right, s.blend);
 }
 
 void default_brain_bounding_ball(const DefaultBrainShape& s, Eigen::Vector3d& centre,

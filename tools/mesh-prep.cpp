@@ -78,8 +78,8 @@ ToolSpec spec() {
 void usage(CLI::App& app) {
   app.add_option("INPUT", g_input, "closed surface or tet mesh; none: the built-in default brain");
   app.add_option("-o,--output", g_output, "state .vtu to write ('-' = stdout)")->required();
-  g_opt_half = app.add_flag("--half", g_half,
-                            "default brain: one (right) hemisphere instead of the whole brain");
+  g_opt_half = app.add_flag(
+      "--half", g_half, "default brain: one hemisphere (the left, +y) instead of the whole brain");
   g_opt_surface =
       app.add_option("--surface-spacing", g_surface, "target surface edge length, model units")
           ->capture_default_str()

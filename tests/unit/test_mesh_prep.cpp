@@ -299,7 +299,7 @@ TEST(PrepareState, HalfBrain) {
   const State s = prepare_state(m.V, m.T, PrepareOptions{}, &rep);
   EXPECT_EQ(s.hemispheres, 1);
   EXPECT_EQ(rep.surface_euler, 2);
-  EXPECT_GE(vmin(m.V.col(1)), -1e-3);  // right hemisphere only
+  EXPECT_GE(vmin(m.V.col(1)), -1e-3);  // the left (+y) hemisphere only
   // Half of the whole brain's 58 ml (same length, so the same zoom).
   EXPECT_NEAR(rep.volume_ml_at_bll59, 29.0, 2.0);
 }
