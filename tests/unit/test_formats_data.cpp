@@ -12,6 +12,7 @@
 #include "boundary.hpp"
 #include "formats.hpp"
 #include "mesh_io.hpp"
+#include "orientation.hpp"
 
 using namespace foldkit;
 
@@ -141,4 +142,21 @@ TEST(RealData, SlamGiftiGzip) {
   EXPECT_NEAR(surface_volume(m), 30652.09, 0.01);
   EXPECT_NEAR(surface_area(m), 6436.88, 0.01);
   EXPECT_EQ(edge_stats(m).directed_repeats, 0u);
+}
+
+TEST(RealData, InvertedSurfaceAndTetsAreRepaired) {
+  NEED("slam_example_mesh.gii");
+  Mesh s = read_mesh(path);
+  for (Eigen::Index f = 0; f < s.num_cells(); ++f)
+    std::swap(s.cells(f, 1), s.cells(f, 2));  // all inward
+  EXPECT_LT(surface_volume(s), 0.0);
+  EXPECT_EQ(repair_orientation(s), static_cast<std::size_t>(s.num_cells()));
+  EXPECT_NEAR(surface_volume(s), 30652.09, 0.01);
+
+  const std::string brain = data_path("brain_simp_red.mesh");
+  if (!std::filesystem::exists(brain)) GTEST_SKIP() << brain << " absent";
+  Mesh m = read_mesh(brain);
+  for (Eigen::Index t = 0; t < m.num_cells(); t += 3) std::swap(m.cells(t, 0), m.cells(t, 1));
+  EXPECT_EQ(repair_orientation(m), static_cast<std::size_t>((m.num_cells() + 2) / 3));
+  EXPECT_GT(min_tet_volume(m), 0.0);
 }

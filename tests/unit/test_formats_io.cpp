@@ -373,6 +373,35 @@ TEST(VtuReader, RawAppendedCompressedUInt64) {
   EXPECT_EQ(m.cells(0, 2), 2);
 }
 
+TEST(VtuReader, Base64AppendedUncompressed) {
+  // Each array: one base64 stream of [UInt32 byte count][data], at a
+  // character offset into the appended section.
+  std::string app;
+  std::vector<std::size_t> offsets;
+  auto add = [&](const std::string& d) {
+    offsets.push_back(app.size());
+    std::string b = raw<std::uint32_t>({static_cast<std::uint32_t>(d.size())}) + d;
+    app += base64_encode(b.data(), b.size());
+  };
+  add(std::string(reinterpret_cast<const char*>(kPts), sizeof kPts));
+  add(raw<std::int32_t>({0, 1, 2, 3}));
+  add(raw<std::int32_t>({4}));
+  add(raw<std::uint8_t>({10}));
+  auto da = [&](const char* type, const char* name, int nc, int i) {
+    return std::string("<DataArray type=\"") + type + "\" Name=\"" + name +
+           "\" NumberOfComponents=\"" + std::to_string(nc) + "\" format=\"appended\" offset=\"" +
+           std::to_string(offsets[i]) + "\"/>";
+  };
+  std::string f = vtu_with("byte_order=\"LittleEndian\"", da("Float64", "Points", 3, 0),
+                           da("Int32", "connectivity", 1, 1), da("Int32", "offsets", 1, 2),
+                           da("UInt8", "types", 1, 3),
+                           "<AppendedData encoding=\"base64\">_" + app + "</AppendedData>\n");
+  Mesh m = vtu_format().read(f, "b64app.vtu");
+  ASSERT_TRUE(m.is_tet());
+  EXPECT_EQ(m.points(3, 2), 1.0);
+  EXPECT_EQ(m.cells(0, 3), 3);
+}
+
 TEST(VtuReader, BigEndianUncompressed) {
   auto be = [](const std::string& le, int size) {
     std::string b = le;
