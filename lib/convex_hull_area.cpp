@@ -5,6 +5,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -48,18 +50,33 @@ ConvexHullArea convex_hull_area(const Points& points) {
   CGAL::Surface_mesh<P3> hull;
   CGAL::convex_hull_3(p.begin(), p.end(), hull);
   ConvexHullArea r;
+  std::vector<double> areas;
   for (auto f : hull.faces()) {
     std::vector<P3> v;
     for (auto h : CGAL::halfedges_around_face(hull.halfedge(f), hull))
       v.push_back(hull.point(hull.target(h)));
-    // convex_hull_3 gives triangles; fan any polygon all the same.
+    // convex_hull_3 gives triangles; fan any polygon all the same. Each
+    // triangle starts at its lexicographically smallest corner so its area's
+    // bits do not depend on which halfedge CGAL hands out first.
     for (std::size_t k = 1; k + 1 < v.size(); ++k) {
-      const Eigen::Vector3d a(v[0].x(), v[0].y(), v[0].z()), b(v[k].x(), v[k].y(), v[k].z()),
-          c(v[k + 1].x(), v[k + 1].y(), v[k + 1].z());
-      r.area += 0.5 * (b - a).cross(c - a).norm();
+      std::array<Eigen::Vector3d, 3> t = {
+          Eigen::Vector3d(v[0].x(), v[0].y(), v[0].z()),
+          Eigen::Vector3d(v[k].x(), v[k].y(), v[k].z()),
+          Eigen::Vector3d(v[k + 1].x(), v[k + 1].y(), v[k + 1].z())};
+      auto less = [](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+        return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3);
+      };
+      const int first = less(t[1], t[0]) ? (less(t[2], t[1]) ? 2 : 1) : (less(t[2], t[0]) ? 2 : 0);
+      std::rotate(t.begin(), t.begin() + first, t.end());
+      areas.push_back(0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm());
       ++r.hull_faces;
     }
   }
+  // CGAL's face order follows heap addresses (it differs between two reads
+  // of the same points), so sum in sorted order: the same faces give the
+  // same bits whatever the allocation history or thread count.
+  std::sort(areas.begin(), areas.end());
+  for (double a : areas) r.area += a;
   r.hull_vertices = static_cast<long long>(hull.number_of_vertices());
   if (!(r.area > 0) || !std::isfinite(r.area))
     throw Error("convex hull area is " + std::to_string(r.area) + " (degenerate point set)");

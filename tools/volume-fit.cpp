@@ -37,6 +37,13 @@ std::string num(double v) {
   std::snprintf(b, sizeof b, "%.10g", v);
   return b;
 }
+// "0.59 GA^2 - 12.77 GA + 53.46" from {0.59, -12.77, 53.46}.
+std::string poly_text(const std::vector<double>& c) {
+  std::string s = num(c[0]) + " GA^2";
+  s += (c[1] < 0 ? " - " : " + ") + num(std::fabs(c[1])) + " GA";
+  s += (c[2] < 0 ? " - " : " + ") + num(std::fabs(c[2]));
+  return s;
+}
 json number_or_null(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
@@ -233,7 +240,7 @@ void run() {
       pts.colour = fit.colour = static_cast<int>(i);
       for (const VolumeSample& s : r.samples) pts.x.push_back(s.ga), pts.y.push_back(s.volume_ml);
       const auto& c = r.volume.fit.coefficients;
-      fit.title = r.label + " fit: " + num(c[0]) + " GA^2 + " + num(c[1]) + " GA + " + num(c[2]);
+      fit.title = r.label + " fit: " + poly_text(c);
       fit.style = ChartSeries::Style::Lines;
       for (int k = 0; k <= 100; ++k) {
         const double ga = r.ga_min + (r.ga_max - r.ga_min) * k / 100.0;
@@ -265,9 +272,8 @@ void run() {
     write_file_atomic(opt.output, text);
 
   for (const auto& r : results)
-    info("set '" + r.label + "': volume = " + num(r.volume.fit.coefficients[0]) + " GA^2 + " +
-         num(r.volume.fit.coefficients[1]) + " GA + " + num(r.volume.fit.coefficients[2]) +
-         " ml (R^2 " + num(r.volume.fit.r2) + "), largest deviation from the study " +
+    info("set '" + r.label + "': volume = " + poly_text(r.volume.fit.coefficients) + " ml (R^2 " +
+         num(r.volume.fit.r2) + "), largest deviation from the study " +
          pct(r.volume.deviation[0].max_rel) + " at GA " + num(r.volume.deviation[0].ga_at_max));
 
   std::vector<std::string> failures;
