@@ -250,6 +250,9 @@ void run() {
     j["bll_mm"] = rep.bll_model * rep.zoom22_mm;
     j["volume_model"] = rep.volume_model;
     j["volume_ml"] = rep.volume_ml_at_bll59;
+    j["cog_input"] = {s.cog.x(), s.cog.y(), s.cog.z()};
+    j["maxd_input"] = s.maxd;
+    j["volume_input_units3"] = rep.volume_model * s.maxd * s.maxd * s.maxd;
     j["min_dihedral_deg"] = q.min_dihedral_deg;
     j["median_dihedral_deg"] = q.median_dihedral_deg;
     j["max_dihedral_deg"] = q.max_dihedral_deg;
