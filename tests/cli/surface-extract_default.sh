@@ -18,6 +18,9 @@ done
 "$BIN/surface-extract" s22.vtu -o - --quiet | "$BIN/gi" - --format line >pipe.txt
 "$BIN/gi" wang-22.vtu --format line >file.txt
 cmp pipe.txt file.txt || fail "gi of the piped surface differs"
+"$BIN/surface-extract" s22.2.vtu -o t1.vtu --threads 1 --quiet
+"$BIN/surface-extract" s22.2.vtu -o t2.vtu --threads 2 --hemisphere both --quiet
+cmp t1.vtu t2.vtu || fail "output depends on --threads"
 cat file.txt
 "$BIN/volume-fit" --set wang wang-22.vtu wang-22.1.vtu wang-22.2.vtu \
   --set tallinen tallinen-22.vtu tallinen-22.1.vtu tallinen-22.2.vtu \

@@ -103,6 +103,8 @@ TEST(SurfaceMeasures, SphereAreaAndVolumeConvergeAtSecondOrder) {
   EXPECT_NEAR(loglog_slope(h, ea), 2.0, 0.1);
   EXPECT_NEAR(loglog_slope(h, ev), 2.0, 0.1);
   EXPECT_LT(ea.back(), 2e-3);
+  std::printf("sphere: area slope %.3f volume slope %.3f, level 32 rel. errors %.4e %.4e\n",
+              loglog_slope(h, ea), loglog_slope(h, ev), ea.back(), ev.back());
 }
 
 TEST(SurfaceMeasures, EllipsoidAreaAndVolumeConvergeAtSecondOrder) {
@@ -122,6 +124,8 @@ TEST(SurfaceMeasures, EllipsoidAreaAndVolumeConvergeAtSecondOrder) {
   EXPECT_NEAR(loglog_slope(h, ev), 2.0, 0.15);
   EXPECT_LT(ea.back(), 2e-3);
   EXPECT_LT(ev.back(), 3e-3);
+  std::printf("ellipsoid: area slope %.3f volume slope %.3f, level 32 rel. errors %.4e %.4e\n",
+              loglog_slope(h, ea), loglog_slope(h, ev), ea.back(), ev.back());
 }
 
 TEST(SurfaceMeasures, VolumeIsTranslationInvariantAndSignFollowsOrientation) {
@@ -193,6 +197,7 @@ TEST(Gi, SphereAndEllipsoidAreOneAtFineResolution) {
     Mesh m = test_scaled(test_geodesic_sphere(48), a, b, c);
     const double gi = total_area(m.points, tris_of(m)) / convex_hull_area(m.points).area;
     EXPECT_NEAR(gi, 1.0, 1e-3) << a << " " << b << " " << c;
+    std::printf("GI of the (%g, %g, %g) ellipsoid at level 48: %.6f\n", a, b, c, gi);
   }
 }
 
@@ -213,6 +218,8 @@ TEST(Gi, BumpySphereAreaMatchesQuadratureAndGiIsBounded) {
     err.push_back(std::fabs(total_area(m.points, tris_of(m)) - A) / A);
   }
   EXPECT_NEAR(loglog_slope(h, err), 2.0, 0.2);
+  std::printf("bumpy: area slope %.3f, level 48 rel. error %.2e\n", loglog_slope(h, err),
+              err.back());
   EXPECT_LT(err.back(), 1e-3);
 
   Mesh fine =
