@@ -19,3 +19,6 @@ expect_error 2 'exists' -- "$BIN/gi" tet.off -o exists.json
 grep -q '"gi"' exists.json || fail "--force did not write"
 printf 'garbage\n' >bad.off
 expect_error 1 '.' -- "$BIN/gi" bad.off
+# A tet mesh is not a surface.
+printf '4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1\n1 1 2 3 4\n4\n1 1 3 2\n1 1 2 4\n1 1 4 3\n1 2 3 4\n' >one.mesh
+expect_error 1 'tetrahedral mesh' -- "$BIN/gi" one.mesh
