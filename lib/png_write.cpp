@@ -84,7 +84,7 @@ std::string png_encode(const Image& im) {
   ihdr.push_back(im.channels == 3 ? 2 : 6);                 // colour type: truecolour (+ alpha)
   ihdr.push_back(0), ihdr.push_back(0), ihdr.push_back(0);  // deflate, adaptive, no interlace
   put_chunk(out, "IHDR", ihdr);
-  std::vector<std::uint8_t> z = zlib_compress(raw.data(), raw.size(), 9);
+  std::vector<std::uint8_t> z = zlib_compress(raw.data(), raw.size(), 6);
   put_chunk(out, "IDAT", std::string(z.begin(), z.end()));
   put_chunk(out, "IEND", "");
   return out;

@@ -137,6 +137,13 @@ Image rasterise(const Points& V, const Tris& F, const Camera& cam, const RenderO
     throw Error("image size " + std::to_string(o.width) + " x " + std::to_string(o.height) +
                 " is out of range (1 to 16384)");
   if (o.supersample < 1 || o.supersample > 8) throw Error("supersample must be 1 to 8");
+  // About 20 bytes per sample: keep a render under ~0.7 GB.
+  const double samples = double(o.width) * o.height * o.supersample * o.supersample;
+  if (samples > 36e6)
+    throw Error("image " + std::to_string(o.width) + " x " + std::to_string(o.height) +
+                " with supersample " + std::to_string(o.supersample) + " needs " +
+                std::to_string(static_cast<long>(samples / 1e6)) +
+                " million samples (limit 36); lower the supersampling or the size");
   if (!(cam.mm_per_pixel > 0) || !std::isfinite(cam.mm_per_pixel))
     throw Error("camera scale (mm per pixel) must be positive");
   if (!colors.empty() && colors.size() != static_cast<std::size_t>(V.rows()))

@@ -226,6 +226,9 @@ TEST(Rasterise, BadInputsAreErrors) {
   V(0, 0) = std::nan("");
   EXPECT_THROW(rasterise(V, F, fixed(View::Lateral, 0.1), flat_options(10, 10)), Error);
   EXPECT_THROW(parse_view("sideways"), UsageError);
+  square(V, F, 1);
+  RenderOptions huge = flat_options(8000, 8000, 8);
+  EXPECT_THROW(rasterise(V, F, fixed(View::Lateral, 0.1), huge), Error);
 }
 
 TEST(ColorMap, DivergingIsCentredAndClipped) {
