@@ -34,6 +34,12 @@ bool is_identifier(const std::string& k) {
   return true;
 }
 
+// jq-style path of member `key` below `path` ("" = the root).
+std::string member_path(const std::string& path, const std::string& key) {
+  if (is_identifier(key)) return path + "." + key;
+  return (path.empty() ? std::string(".") : path) + "[" + json(key).dump() + "]";
+}
+
 struct Walker {
   const Tolerance& tol;
   std::size_t max;
@@ -81,8 +87,7 @@ struct Walker {
     }
     if (a.is_object()) {
       for (auto it = a.begin(); it != a.end(); ++it) {
-        const std::string p =
-            path + (is_identifier(it.key()) ? "." + it.key() : "[" + json(it.key()).dump() + "]");
+        const std::string p = member_path(path, it.key());
         if (ignored(p, it.key())) continue;
         auto jt = b.find(it.key());
         if (jt == b.end()) {
@@ -92,8 +97,7 @@ struct Walker {
         walk(it.value(), jt.value(), p);
       }
       for (auto jt = b.begin(); jt != b.end(); ++jt) {
-        const std::string p =
-            path + (is_identifier(jt.key()) ? "." + jt.key() : "[" + json(jt.key()).dump() + "]");
+        const std::string p = member_path(path, jt.key());
         if (!a.contains(jt.key()) && !ignored(p, jt.key())) add(p, "only in the second file");
       }
       return;
@@ -104,7 +108,7 @@ struct Walker {
                       " elements");
       const std::size_t n = std::min(a.size(), b.size());
       for (std::size_t i = 0; i < n; ++i) {
-        const std::string p = path + "[" + std::to_string(i) + "]";
+        const std::string p = (path.empty() ? "." : path) + "[" + std::to_string(i) + "]";
         if (!ignored(p, "")) walk(a[i], b[i], p);
       }
       return;

@@ -89,4 +89,11 @@ TEST(JsonCompare, StructuralMismatches) {
   EXPECT_TRUE(mentions(r.reports, ".t: number 1 vs string"));
   EXPECT_EQ(r.differences, 5u);
   EXPECT_EQ(json_compare(a, b, {0, 0}, 10, {".x", "s", ".o", "t"}).differences, 0u);
+  // Paths at the root of arrays and of odd member names stay jq-readable.
+  JsonComparison root =
+      json_compare(json::parse("[1, {\"a b\": 2}]"), json::parse("[1, {\"a b\": 3}]"), {0, 0});
+  ASSERT_EQ(root.differences, 1u);
+  EXPECT_EQ(root.reports[0].rfind(".[1][\"a b\"]: 2 vs 3", 0), 0u) << root.reports[0];
+  EXPECT_TRUE(
+      mentions(json_compare(json::parse("[1]"), json::parse("{}"), {0, 0}).reports, ".: array"));
 }
