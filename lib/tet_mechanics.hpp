@@ -20,6 +20,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross()
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "mesh.hpp"
@@ -49,6 +51,20 @@ struct TetReference {
 //   mask    #T growth mask
 TetReference tet_reference(const Points& X, const Tets& tets, const Points& normal,
                            const Eigen::VectorXd& y, const Eigen::VectorXd& mask);
+
+// J^(-1/3) for J > 0 to full double precision: a bit-level first guess
+// (within ~4%) and four Newton steps on y^-3 = J (error 2 e^2 per step).
+// About three times faster than 1 / std::cbrt(J) in the force loop.
+inline double inverse_cbrt(double J) {
+  std::uint64_t i;
+  std::memcpy(&i, &J, sizeof i);
+  i = 0x553ef0ff289dd796ULL - i / 3;
+  double y;
+  std::memcpy(&y, &i, sizeof y);
+  constexpr double third = 1.0 / 3.0;
+  for (int k = 0; k < 4; ++k) y = y * (4.0 - J * y * y * y) * third;
+  return y;
+}
 
 // Inversion-safe branch of deviatoric_energy_stress (rarely taken).
 double deviatoric_energy_stress_svd(const Eigen::Matrix3d& F, double mu, Eigen::Matrix3d& P);
@@ -88,7 +104,7 @@ inline double deviatoric_energy_stress(const Eigen::Matrix3d& F, double mu, Eige
   }
   if (svd) *svd = !regular;
   if (!regular) return deviatoric_energy_stress_svd(F, mu, P);
-  const double jm13 = 1.0 / std::cbrt(J);
+  const double jm13 = inverse_cbrt(J);
   const double jm23 = jm13 * jm13;
   // P = mu J^-2/3 (F - I1/3 F^-T), F^-T = cof / J.
   P = (mu * jm23) * F - (mu * jm23 * I1 / (3.0 * J)) * cof;

@@ -262,3 +262,16 @@ TEST(GrowthModel, IndicatorThicknessAndTensor) {
   EXPECT_NEAR((G * n - n).norm(), 0.0, 1e-15);
   EXPECT_NEAR(G.determinant(), 2.25, 1e-14);
 }
+
+TEST(TetMechanics, InverseCubeRootIsExactToRounding) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-30.0, 30.0);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double J = std::exp(U(rng));
+    worst = std::max(worst, std::fabs(inverse_cbrt(J) * std::cbrt(J) - 1.0));
+  }
+  EXPECT_LT(worst, 2e-15);
+  EXPECT_DOUBLE_EQ(inverse_cbrt(8.0), 0.5);
+  EXPECT_DOUBLE_EQ(inverse_cbrt(1.0), 1.0);
+}
