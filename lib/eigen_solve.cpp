@@ -15,7 +15,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -31,14 +33,11 @@ void dsaupd_(int* ido, const char* bmat, const int* n, const char* which, const 
              const double* tol, double* resid, const int* ncv, double* v, const int* ldv,
              int* iparam, int* ipntr, double* workd, double* workl, const int* lworkl, int* info,
              std::size_t bmat_len, std::size_t which_len);
-void dseupd_(const int* rvec, const char* howmny, int* select, double* d, double* z, const int* ldz,
-             const double* sigma, const char* bmat, const int* n, const char* which, const int* nev,
-             const double* tol, double* resid, const int* ncv, double* v, const int* ldv,
-             int* iparam, int* ipntr, double* workd, double* workl, const int* lworkl, int* info,
-             std::size_t howmny_len, std::size_t bmat_len, std::size_t which_len);
 }
 
 namespace foldkit {
+
+int arpack_blas_kernels();  // arpack_blas.cpp: vectorised dgemv_/dger_ for ARPACK
 
 namespace {
 
@@ -109,43 +108,73 @@ void starting_vector(double* r, int n) {
 
 struct RunStatus {
   int info = 0;        // ARPACK info of the failing call (0 = fine)
-  int stage = 0;       // 0 ok, 1 dsaupd, 2 dseupd, 3 too few converged, 4 exception
+  int stage = 0;       // 0 ok, 1 dsaupd, 3 too few converged, 4 exception
   int iterations = 0;  // iparam(3) on return
   int nconv = 0;       // iparam(5)
   int done = 0;
+  double solve_cpu = 0, arpack_cpu = 0, ritz_cpu = 0;  // CPU seconds of this run
   std::atomic<long> applies{0};
+};
+
+double thread_cpu() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// 64-byte aligned work arrays: the vectorised BLAS kernels (arpack_blas.cpp)
+// then sum in the same order in every process.
+struct AlignedBuffer {
+  double* p = nullptr;
+  explicit AlignedBuffer(std::size_t count) {
+    p = static_cast<double*>(std::aligned_alloc(64, ((count * sizeof(double) + 63) / 64) * 64));
+    if (!p) throw std::bad_alloc();
+    std::memset(p, 0, count * sizeof(double));
+  }
+  ~AlignedBuffer() { std::free(p); }
+  AlignedBuffer(const AlignedBuffer&) = delete;
+  AlignedBuffer& operator=(const AlignedBuffer&) = delete;
 };
 
 // One shift-invert Lanczos run: the nev eigenpairs nearest f.sigma.
 // values: nev; vectors: n by nev column-major. Sorted ascending.
+//
+// Ritz vectors are formed here rather than by dseupd: dseupd applies nev
+// Householder reflectors to the whole n by ncv Lanczos basis one at a time
+// (memory bound, the largest cost on big meshes); one blocked product
+// V * S gives the same vectors, followed by dseupd's purification step for
+// shift-invert (z += r s_ncv / theta, one step of inverse iteration).
 void lanczos_run(const Factor& f, const SparseMatrixd& B, int nev, int ncv, int maxit, double tol,
                  double* values, double* vectors, RunStatus& st) {
   const int n = static_cast<int>(B.rows());
   int ido = 0, info = 1;
-  std::vector<double> resid(n), v(static_cast<std::size_t>(n) * ncv), workd(3 * std::size_t(n));
   const int lworkl = ncv * (ncv + 8);
-  std::vector<double> workl(static_cast<std::size_t>(lworkl));
-  starting_vector(resid.data(), n);
+  AlignedBuffer resid(n), v(static_cast<std::size_t>(n) * ncv), workd(3 * std::size_t(n)),
+      workl(static_cast<std::size_t>(lworkl));
+  starting_vector(resid.p, n);
   int iparam[11] = {0}, ipntr[11] = {0};
   iparam[0] = 1;  // exact shifts
   iparam[2] = maxit;
   iparam[6] = 3;  // shift-invert
   Eigen::VectorXd tmp(n);
+  double t_start = thread_cpu(), t_solve = 0;
   for (;;) {
-    dsaupd_(&ido, "G", &n, "LM", &nev, &tol, resid.data(), &ncv, v.data(), &n, iparam, ipntr,
-            workd.data(), workl.data(), &lworkl, &info, 1, 2);
+    dsaupd_(&ido, "G", &n, "LM", &nev, &tol, resid.p, &ncv, v.p, &n, iparam, ipntr, workd.p,
+            workl.p, &lworkl, &info, 1, 2);
     if (ido == -1 || ido == 1 || ido == 2) {
-      Eigen::Map<const Eigen::VectorXd> x(&workd[ipntr[0] - 1], n);
-      Eigen::Map<Eigen::VectorXd> y(&workd[ipntr[1] - 1], n);
+      Eigen::Map<const Eigen::VectorXd> x(&workd.p[ipntr[0] - 1], n);
+      Eigen::Map<Eigen::VectorXd> y(&workd.p[ipntr[1] - 1], n);
       if (ido == 2) {
         y.noalias() = B * x;
         continue;
       }
+      double t0 = thread_cpu();
       if (ido == -1)
         tmp.noalias() = B * x;
       else
-        tmp = Eigen::Map<const Eigen::VectorXd>(&workd[ipntr[2] - 1], n);
+        tmp = Eigen::Map<const Eigen::VectorXd>(&workd.p[ipntr[2] - 1], n);
       y = f.ldlt->solve(tmp);
+      t_solve += thread_cpu() - t0;
       st.applies.fetch_add(1, std::memory_order_relaxed);
     } else {
       break;
@@ -153,44 +182,59 @@ void lanczos_run(const Factor& f, const SparseMatrixd& B, int nev, int ncv, int 
   }
   st.iterations = iparam[2];
   st.nconv = iparam[4];
+  st.solve_cpu = t_solve;
+  st.arpack_cpu = thread_cpu() - t_start - t_solve;
   if (info != 0) {
     st.info = info;
     st.stage = 1;
     return;
   }
-  int rvec = 1;
-  std::vector<int> select(static_cast<std::size_t>(ncv), 0);
-  double sigma = f.sigma;
-  std::vector<double> d(static_cast<std::size_t>(nev));
-  dseupd_(&rvec, "A", select.data(), d.data(), vectors, &n, &sigma, "G", &n, "LM", &nev, &tol,
-          resid.data(), &ncv, v.data(), &n, iparam, ipntr, workd.data(), workl.data(), &lworkl,
-          &info, 1, 1, 2);
-  if (info != 0) {
-    st.info = info;
-    st.stage = 2;
-    return;
-  }
-  st.nconv = iparam[4];
   if (st.nconv < nev) {
     st.stage = 3;
     return;
   }
-  // Sort ascending (in place, through a permutation).
-  std::vector<int> order(static_cast<std::size_t>(nev));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return d[a] < d[b]; });
-  Eigen::Map<Eigen::MatrixXd> Z(vectors, n, nev);
-  Eigen::MatrixXd sorted(n, nev);
-  for (int j = 0; j < nev; ++j) {
-    sorted.col(j) = Z.col(order[j]);
-    values[j] = d[order[j]];
+  const double t_ritz = thread_cpu();
+  // Tridiagonal T (ncv by ncv) of OP V = V T + r e_ncv^T: H(ncv, 2) at ipntr(5),
+  // subdiagonal in H(2:ncv, 1), diagonal in H(1:ncv, 2).
+  const double* H = &workl.p[ipntr[4] - 1];
+  Eigen::VectorXd diag(ncv), sub(ncv - 1);
+  for (int i = 0; i < ncv; ++i) diag[i] = H[ncv + i];
+  for (int i = 1; i < ncv; ++i) sub[i - 1] = H[i];
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es;
+  es.computeFromTridiagonal(diag, sub, Eigen::ComputeEigenvectors);
+  if (es.info() != Eigen::Success) {
+    st.stage = 3;
+    st.nconv = 0;
+    return;
   }
-  Z = sorted;
+  const Eigen::VectorXd& theta = es.eigenvalues();
+  // Wanted: the nev largest |theta| (nearest sigma), then ascending lambda.
+  std::vector<int> order(static_cast<std::size_t>(ncv));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return std::abs(theta[a]) > std::abs(theta[b]); });
+  order.resize(static_cast<std::size_t>(nev));
+  auto lambda_of = [&](int j) { return f.sigma + 1.0 / theta[j]; };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return lambda_of(a) < lambda_of(b); });
+  Eigen::MatrixXd S(ncv, nev);
+  Eigen::VectorXd w(nev);
+  for (int k = 0; k < nev; ++k) {
+    S.col(k) = es.eigenvectors().col(order[k]);
+    values[k] = lambda_of(order[k]);
+    w[k] = S(ncv - 1, k) / theta[order[k]];
+  }
+  Eigen::Map<const Eigen::MatrixXd> V(v.p, n, ncv);
+  Eigen::Map<Eigen::MatrixXd> Z(vectors, n, nev);
+  Z.noalias() = V * S;
+  Z.noalias() += Eigen::Map<const Eigen::VectorXd>(resid.p, n) * w.transpose();
+  st.ritz_cpu = thread_cpu() - t_ritz;
 }
 
 // Plain copy of a RunStatus, kept after the shared mapping is gone.
 struct RunOutcome {
   int info = 0, stage = 0, iterations = 0, nconv = 0, done = 0;
+  double solve_cpu = 0, arpack_cpu = 0, ritz_cpu = 0;
 };
 
 struct RunSpec {
@@ -206,8 +250,8 @@ struct RunSpec {
   const RunOutcome& s = r.outcome;
   std::ostringstream m;
   m << "eigen-solve did not converge: ARPACK ";
-  if (s.stage == 1 || s.stage == 2)
-    m << (s.stage == 1 ? "dsaupd" : "dseupd") << " info = " << s.info;
+  if (s.stage == 1)
+    m << "dsaupd info = " << s.info;
   else if (s.stage == 3)
     m << "converged only " << s.nconv << " of " << r.nev << " Ritz values";
   else
@@ -234,6 +278,13 @@ void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& B, int maxit,
     bytes += sizeof(double) * static_cast<std::size_t>(runs[k].nev) * (std::size_t(n) + 1);
   }
   const bool fork_workers = workers > 1 && nr > 1;
+  // Dense products inside a run stay single-threaded (fixed summation order;
+  // no OpenMP in forked children).
+  struct EigenThreads {
+    int saved = Eigen::nbThreads();
+    EigenThreads() { Eigen::setNbThreads(1); }
+    ~EigenThreads() { Eigen::setNbThreads(saved); }
+  } eigen_threads;
   void* mem = nullptr;
   std::vector<char> local;
   if (fork_workers) {
@@ -332,8 +383,9 @@ void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& B, int maxit,
     r.vectors = Eigen::Map<Eigen::MatrixXd>(vectors_of(k), n, r.nev);
   }
   for (int k = 0; k < nr; ++k)
-    runs[k].outcome = {status[k].info, status[k].stage, status[k].iterations, status[k].nconv,
-                       status[k].done};
+    runs[k].outcome = {status[k].info,       status[k].stage,   status[k].iterations,
+                       status[k].nconv,      status[k].done,    status[k].solve_cpu,
+                       status[k].arpack_cpu, status[k].ritz_cpu};
   if (fork_workers) ::munmap(mem, bytes);
   for (int k = 0; k < nr; ++k)
     if (runs[k].outcome.stage != 0 || !runs[k].outcome.done) throw_run_failure(runs[k], maxit);
@@ -409,6 +461,8 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
     throw Error("eigen-solve: number of eigenpairs N = " + std::to_string(N) +
                 " must be between 1 and the vertex count minus one (" + std::to_string(n - 1) +
                 ")");
+  static const int kernels = arpack_blas_kernels();
+  (void)kernels;
   const int maxit = std::max(1, opt.max_iterations);
   const double tol = opt.tolerance;
   const double area = B.sum();
@@ -593,7 +647,12 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
   out.stats.lanczos_s = seconds_since(t_lz);
   out.stats.slices = static_cast<int>(runs.size());
   out.stats.operator_applies = applies;
-  for (auto& r : runs) out.stats.restarts += r.outcome.iterations;
+  for (auto& r : runs) {
+    out.stats.restarts += r.outcome.iterations;
+    out.stats.solve_cpu_s += r.outcome.solve_cpu;
+    out.stats.arpack_cpu_s += r.outcome.arpack_cpu;
+    out.stats.ritz_cpu_s += r.outcome.ritz_cpu;
+  }
   for (int i = 0; i < N; ++i)
     if (!std::isfinite(out.values[i]))
       throw Error("eigen-solve: eigenvalue " + std::to_string(i) + " is not finite");

@@ -45,6 +45,9 @@ struct EigenSolveStats {
   int slices = 0;              // Lanczos runs
   long operator_applies = 0;   // solves with L - sigma B, all runs
   int restarts = 0;            // ARPACK restarts, all runs
+  // CPU seconds summed over runs: solves with L - sigma B, ARPACK itself
+  // (re-orthogonalisation, restarts), Ritz vector assembly.
+  double solve_cpu_s = 0, arpack_cpu_s = 0, ritz_cpu_s = 0;
 };
 
 struct EigenPairs {
