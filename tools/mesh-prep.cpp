@@ -16,6 +16,7 @@
 #include "mesh_io.hpp"
 #include "mesh_quality.hpp"
 #include "prepare_state.hpp"
+#include "progress.hpp"
 #include "state.hpp"
 #include "tetrahedralise.hpp"
 
@@ -151,6 +152,9 @@ void run() {
   popt.distance = parse_distance_method(g_distance);
   popt.growth_mask = g_mask == "basal" ? GrowthMask::Basal : GrowthMask::Uniform;
 
+  // Mesh_3 reports no progress of its own: the bar moves by stage, weighted
+  // by their usual share of the time (meshing most).
+  Progress progress("mesh-prep", 100.0, quiet(), 25.0);
   Points V;
   Tets T;
   std::string source;
@@ -212,10 +216,13 @@ void run() {
     }
   }
 
+  progress.update(75.0, "preparing the reference state");
   PrepareReport rep;
   State s = with_context(source, [&] { return prepare_state(V, T, popt, &rep); });
   const MeshQuality q = mesh_quality(s.X, s.tets);
+  progress.update(90.0, "writing");
   write_state(s, g_output);
+  progress.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
