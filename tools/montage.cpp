@@ -37,7 +37,7 @@ ToolSpec spec() {
 void usage(CLI::App& app) {
   app.add_option("inputs", inputs, "PNG images, row by row")->required();
   app.add_option("-o,--output", output, "output PNG ('-' = stdout)")->required();
-  app.add_option("--cols", cols,
+  app.add_option("--cols,--columns", cols,
                  "columns of the grid (default: number of --col-label, else all in one row)")
       ->check(CLI::Range(1, 1000));
   app.add_option("--label", labels, "label under each image, in input order (repeatable)")

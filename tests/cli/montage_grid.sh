@@ -15,6 +15,9 @@ for i in 0 1 2 3 4; do
   [ "$got" = "$want" ] || fail "image $i (filter $i): pixel $got, expected $want"
 done
 [ "$($H pixel m.png 0 0)" = "255 255 255" ] || fail "background"
+# --columns is the same option as --cols: one column stacks the images.
+"$BIN/montage" f0.png f1.png -o one.png --columns 1 --padding 4 -q
+[ "$($H decode one.png)" = "28 32 3" ] || fail "--columns 1: $($H decode one.png)"
 # Labels add rows of text; the picture grows and stays decodable.
 "$BIN/montage" f0.png f1.png -o l.png --col-label "GA 29" "GA 32" --row-label "Hi 2.48" --title T -q
 read -r w h c <<<"$($H decode l.png)"
