@@ -30,6 +30,12 @@ std::string to_string(Hemisphere h) {
   return h == Hemisphere::Both ? "both" : h == Hemisphere::Left ? "left" : "right";
 }
 
+double left_side_sign(int axis) {
+  if (axis < 0 || axis > 2)
+    throw Error("midplane axis " + std::to_string(axis) + " is not 0, 1 or 2");
+  return axis == 0 ? -1.0 : 1.0;
+}
+
 BllModel effective_bll_model(const State& s, const ExtractOptions& opt) {
   if (opt.bll_model) return *opt.bll_model;
   return s.params_set ? s.params.bll_model : BllModel::Wang;
@@ -220,7 +226,8 @@ Mesh extract_surface(const State& s, const ExtractOptions& opt) {
     if (s.hemispheres != 2)
       throw Error("--hemisphere " + to_string(opt.hemisphere) +
                   " needs a whole brain; this state is a half brain (hemispheres = 1)");
-    const double sigma = opt.hemisphere == Hemisphere::Left ? -1.0 : 1.0;
+    const double left = left_side_sign(s.midplane_axis);
+    const double sigma = opt.hemisphere == Hemisphere::Left ? left : -left;
     c = with_context("cutting at the midplane", [&] {
       return clip_and_cap(s.x, faces, s.midplane_axis, s.midplane_offset, sigma);
     });

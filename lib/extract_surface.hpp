@@ -12,8 +12,11 @@
 // reference centroid), so surfaces of one run stay aligned.
 //
 // Hemispheres (whole brains only, hemispheres = 2): the surface is cut
-// exactly at the midplane x[midplane_axis] = midplane_offset (left is the
-// side below the offset: the RAS convention, left = -x). Triangles crossing
+// exactly at the midplane x[midplane_axis] = midplane_offset. Which side is
+// left follows the frame the axis implies: midplane axis y (the default
+// brain, foldkit frame +x anterior, +y left, +z up): left = above the offset;
+// axis x (RAS inputs: dHCP, FreeSurfer; +x right): left = below; axis z has
+// no anatomical meaning: left = above (see left_side_sign). Triangles crossing
 // the plane are clipped at it (new vertices on the cut edges, shared by both
 // neighbours), and every cut loop is closed by a flat cap in the plane
 // (constrained Delaunay triangulation of the loops, holes respected), so the
@@ -39,6 +42,9 @@ struct ExtractOptions {
   std::optional<BllModel> bll_model;  // empty: the state's, else Wang
   Hemisphere hemisphere = Hemisphere::Both;
 };
+
+// +1 when the left hemisphere is x[axis] > offset, -1 when below (axis 0, 1, 2).
+double left_side_sign(int midplane_axis);
 
 // The BLL model extract_surface uses for `s` under `opt`.
 BllModel effective_bll_model(const State& s, const ExtractOptions& opt);

@@ -109,6 +109,24 @@ TEST(ExtractSurface, HemisphereCutIsExactAndClosed) {
   EXPECT_NEAR(vol_sum, extract_surface(s).field("volume_ml"), 1e-9);
 }
 
+TEST(ExtractSurface, LeftFollowsTheFrame) {
+  // Midplane axis y: the foldkit frame, left = +y; axis x: RAS, left = -x.
+  State s = box_state(26);
+  s.hemispheres = 2;
+  s.midplane_axis = 1;
+  s.midplane_offset = 0.1;
+  ExtractOptions o;
+  o.hemisphere = Hemisphere::Left;
+  Mesh m = extract_surface(s, o);
+  EXPECT_GT(m.points.col(1).minCoeff(), 0.1 * m.field("zoom") - 1e-9);
+  const double z = m.field("zoom");
+  EXPECT_NEAR(m.field("volume_ml"), z * z * z * 2 * 0.5 * 1 / 1000, 1e-9 * z * z * z);
+  s.midplane_axis = 0;
+  m = extract_surface(s, o);
+  EXPECT_LT(m.points.col(0).maxCoeff(), 0.1 * z + 1e-9);
+  EXPECT_NEAR(m.field("volume_ml"), z * z * z * 1.1 * 1.2 * 1 / 1000, 1e-9 * z * z * z);
+}
+
 TEST(ExtractSurface, Errors) {
   State s = box_state(26);
   ExtractOptions o;
