@@ -127,7 +127,8 @@ void usage(CLI::App& app) {
       ->expected(2, -1)
       ->allow_extra_args(false);
   app.add_option("--csv", opt.csv,
-                 "[LABEL=]TABLE.csv with columns GA,volume_ml,bll_mm (repeatable)");
+                 "[LABEL=]TABLE.csv with columns GA,volume_ml,bll_mm (repeatable)")
+      ->allow_extra_args(false);
   app.add_option("-o,--output", opt.output, "JSON result; - = stdout")->capture_default_str();
   app.add_option("--csv-out", opt.csv_out,
                  "CSV of the samples with fitted and reference values ('-' = stdout)");
