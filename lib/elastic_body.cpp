@@ -15,8 +15,7 @@ ElasticBody::ElasticBody(const Points& X, const Tets& tets, const Points& normal
       inc_(incidence(tets, X.rows())),
       p_(params),
       iso_(isotropic_growth) {
-  vol_.resize(nt_);
-  vol0_.resize(nt_);
+  vv_.resize(2 * nt_);
   gm_.resize(nt_);
   q_.resize(nt_);
   energy_.resize(nt_);
@@ -62,10 +61,10 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
       const Eigen::Vector3d a0 = row(xp, nd[1]) - x0, a1 = row(xp, nd[2]) - x0,
                             a2 = row(xp, nd[3]) - x0;
       const double det = a0.dot(a1.cross(a2));
-      vol_[e] = det / 6.0;
+      vv_[2 * e] = det / 6.0;
       const double gm = grey_matter_indicator(ref_.ybar[e], H, ref_.mask[e]);
       const double g = tangential_growth(amp, gm);
-      vol0_[e] = (iso_ ? g * g * g : g * g) * ref_.volume[e];
+      vv_[2 * e + 1] = (iso_ ? g * g * g : g * g) * ref_.volume[e];
       gm_[e] = gm;
       if (!(det > 0.0)) ++inverted;
     }
@@ -76,8 +75,8 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
       double s = 0.0, s0 = 0.0;
       for (int k = off[i]; k < off[i + 1]; ++k) {
         const int e = sl[k] >> 2;
-        s += vol_[e];
-        s0 += vol0_[e];
+        s += vv_[2 * e];
+        s0 += vv_[2 * e + 1];
       }
       vn0_[i] = 0.25 * s0;
       jn_[i] = s / s0;
@@ -88,8 +87,8 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
     for (int e = 0; e < nt; ++e) {
       const int* nd = tp + 4 * e;
       const double jv = 0.25 * (jn_[nd[0]] + jn_[nd[1]] + jn_[nd[2]] + jn_[nd[3]]);
-      q_[e] = 0.25 * vol0_[e] * K * (jv - 1.0);
-      if (want_e) energy_[e] = 0.5 * vol0_[e] * K * (jv - 1.0) * (jv - 1.0);
+      q_[e] = 0.25 * vv_[2 * e + 1] * K * (jv - 1.0);
+      if (want_e) energy_[e] = 0.5 * vv_[2 * e + 1] * K * (jv - 1.0) * (jv - 1.0);
     }
 
     // Pass 4 (nodes): nodal pressure p_n = sum q_e / Vn0.
@@ -130,7 +129,7 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
       cofA.col(0) = A.col(1).cross(A.col(2));
       cofA.col(1) = A.col(2).cross(A.col(0));
       cofA.col(2) = A.col(0).cross(A.col(1));
-      const Eigen::Matrix3d D = vol0_[e] * (P * M.transpose()) + (pbar / 6.0) * cofA;
+      const Eigen::Matrix3d D = vv_[2 * e + 1] * (P * M.transpose()) + (pbar / 6.0) * cofA;
       double* o = out + 12 * e;
       const Eigen::Vector3d s = D.col(0) + D.col(1) + D.col(2);
       for (int c = 0; c < 3; ++c) {
@@ -139,7 +138,7 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
         o[6 + c] = -D(c, 1);
         o[9 + c] = -D(c, 2);
       }
-      if (want_e) energy_[e] += vol0_[e] * W;
+      if (want_e) energy_[e] += vv_[2 * e + 1] * W;
     }
 
     // Pass 6 (nodes): gather corner forces.

@@ -53,8 +53,9 @@ class ElasticBody {
   Incidence inc_;
   ModelParams p_;
   bool iso_;
-  // per tet: current volume, grown reference volume, gm, volumetric factor
-  std::vector<double> vol_, vol0_, gm_, q_, energy_;
+  // per tet: (current volume, grown reference volume) interleaved, since
+  // the nodal gather reads both; gm; volumetric factor q; energy
+  std::vector<double> vv_, gm_, q_, energy_;
   // per node: J_n, Vn0, pressure p_n
   std::vector<double> jn_, vn0_, pn_;
   std::vector<double> slots_;  // 12 #T corner forces
