@@ -20,6 +20,7 @@
 #include "elastic_body.hpp"
 #include "error.hpp"
 #include "mesh_io.hpp"
+#include "node_order.hpp"
 #include "prepare_state.hpp"
 #include "simulation.hpp"
 #include "tetrahedralise.hpp"
@@ -111,12 +112,29 @@ void BM_ForceKernel(benchmark::State& st) {
     return;
   }
   omp_set_num_threads(threads);
-  ElasticBody body(s->X, s->tets, s->tet_normal, s->y, s->growth_mask, s->params);
+  // Same internal node and tet order as Simulation uses.
+  const NodeOrder o = node_order(s->X, s->tets);
+  const Eigen::Index nv = s->X.rows(), nt = s->tets.rows();
+  Points X(nv, 3), x(nv, 3), normal(nt, 3);
+  Eigen::VectorXd y(nv), mask(nt);
+  Tets tets(nt, 4);
+  for (Eigen::Index i = 0; i < nv; ++i) {
+    X.row(i) = s->X.row(o.old_of_new[i]);
+    x.row(i) = s->x.row(o.old_of_new[i]);
+    y[i] = s->y[o.old_of_new[i]];
+  }
+  for (Eigen::Index e = 0; e < nt; ++e) {
+    const int old = o.tet_old_of_new[e];
+    for (int k = 0; k < 4; ++k) tets(e, k) = o.new_of_old[s->tets(old, k)];
+    normal.row(e) = s->tet_normal.row(old);
+    mask[e] = s->growth_mask[old];
+  }
+  ElasticBody body(X, tets, normal, y, mask, s->params);
   Points f;
   const double t = static_cast<double>(s->step) * time_step(s->params, s->mesh_spacing);
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : st) {
-    body.forces(s->x, t, f);
+    body.forces(x, t, f);
     benchmark::DoNotOptimize(f.data());
   }
   st.counters["ns_per_tet_step"] = ns_per_tet_step(t0, st, s->tets.rows());
