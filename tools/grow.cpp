@@ -222,7 +222,8 @@ void run() {
     const long long done = n + 1 - n0;
     if (done % 50 == 0 || n + 1 == n1) {
       const double el = bar.elapsed_seconds();
-      std::snprintf(line, sizeof line, "GA %.2f, %.0f steps/s", ga_of_t(std::min(sim.time(), t_of_ga(kGaMax))),
+      std::snprintf(line, sizeof line, "GA %.2f, %.0f steps/s",
+                    ga_of_t(std::min(sim.time(), t_of_ga(kGaMax))),
                     el > 0 ? static_cast<double>(done) / el : 0.0);
       bar.update(static_cast<double>(done), line);
     }
