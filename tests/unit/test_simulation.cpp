@@ -164,3 +164,50 @@ TEST(Simulation, RejectsInconsistentState) {
   bad.tet_normal.conservativeResize(3, 3);
   EXPECT_THROW(Simulation(bad, 0), Error);
 }
+
+TEST(Simulation, ContactStopsTwoBodiesFromInterpenetrating) {
+  // Two boxes 0.5 h apart (outside the contact distance 0.2 h) thrown at
+  // each other head-on, no growth, no damping.
+  const double h = 0.1;
+  State a = grid_state(3, h), b = grid_state(3, h);
+  const Eigen::Index na = a.X.rows(), ta = a.tets.rows();
+  State s = a;
+  s.X.resize(2 * na, 3);
+  s.X.topRows(na) = a.X.rowwise() - Eigen::RowVector3d(1.75 * h, 0, 0);
+  s.X.bottomRows(na) = b.X.rowwise() + Eigen::RowVector3d(1.75 * h, 0, 0);
+  s.x = s.X;
+  s.v = Points::Zero(2 * na, 3);
+  s.v.topRows(na).col(0).setConstant(3.0);
+  s.v.bottomRows(na).col(0).setConstant(-3.0);
+  s.y.resize(2 * na);
+  s.y << a.y, b.y;
+  s.tets.resize(2 * ta, 4);
+  s.tets.topRows(ta) = a.tets;
+  s.tets.bottomRows(ta) = b.tets.array() + static_cast<int>(na);
+  s.tet_normal.resize(2 * ta, 3);
+  s.tet_normal << a.tet_normal, b.tet_normal;
+  s.growth_mask = Eigen::VectorXd::Ones(2 * ta);
+  s.params_set = true;
+  s.params.alpha = 0.0;
+  s.params.damping = 0.0;
+  s.params.thickness_initial = 0.2;
+  s.params.thickening = 0.0;
+  // The penalty stiffness kc a^2 / hc on a corner node of one tet's mass is
+  // near the explicit stability limit at dt_scale 1 (k dt^2 / m ~ 3 per
+  // pair); a smaller step keeps this test about contact, not stability.
+  s.params.dt_scale = 0.5;
+  Simulation sim(s, 0);
+  State out = s;
+  double closest = 1e9;
+  for (int i = 0; i < 1200; ++i) {
+    sim.advance();
+    sim.store(out);
+    const double gap = out.x.bottomRows(na).col(0).minCoeff() - out.x.topRows(na).col(0).maxCoeff();
+    closest = std::min(closest, gap);
+  }
+  EXPECT_GT(closest, 0.0) << "the boxes interpenetrated";
+  EXPECT_LT(closest, 0.2 * h) << "the boxes never came into contact range";
+  // They bounced: now moving apart.
+  EXPECT_LT(out.v.topRows(na).col(0).mean(), 0.0);
+  EXPECT_GT(out.v.bottomRows(na).col(0).mean(), 0.0);
+}
