@@ -26,6 +26,7 @@
 #include <iostream>
 
 #include "error.hpp"
+#include "sparse_ldlt.hpp"
 
 extern "C" {
 // ARPACK (arpack-ng, LP64): reverse-communication symmetric Lanczos.
@@ -41,7 +42,6 @@ int arpack_blas_kernels();  // arpack_blas.cpp: vectorised dgemv_/dger_ for ARPA
 
 namespace {
 
-using LDLT = Eigen::SimplicialLDLT<SparseMatrixd, Eigen::Lower, Eigen::AMDOrdering<int>>;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
@@ -60,25 +60,16 @@ struct Factor {
   double sigma = 0;
   int below = 0;  // eigenvalues < sigma (negative pivots)
   bool singular = false;
-  std::unique_ptr<LDLT> ldlt;
+  std::unique_ptr<SparseLDLT> ldlt;
 };
 
 Factor factor_at(const SparseMatrixd& L, const SparseMatrixd& B, double sigma) {
   Factor f;
   f.sigma = sigma;
   SparseMatrixd M = L - sigma * B;
-  f.ldlt = std::make_unique<LDLT>();
-  f.ldlt->compute(M);
-  if (f.ldlt->info() != Eigen::Success) {
-    f.singular = true;
-    return f;
-  }
-  const Eigen::VectorXd& D = f.ldlt->vectorD();
-  const double dmax = D.cwiseAbs().maxCoeff();
-  for (Eigen::Index i = 0; i < D.size(); ++i) {
-    if (!(std::abs(D[i]) > 1e-13 * dmax)) f.singular = true;
-    if (D[i] < 0) ++f.below;
-  }
+  f.ldlt = std::make_unique<SparseLDLT>();
+  f.singular = !f.ldlt->factor(M);
+  f.below = f.ldlt->negative_pivots();
   return f;
 }
 
@@ -173,7 +164,7 @@ void lanczos_run(const Factor& f, const SparseMatrixd& B, int nev, int ncv, int 
         tmp.noalias() = B * x;
       else
         tmp = Eigen::Map<const Eigen::VectorXd>(&workd.p[ipntr[2] - 1], n);
-      y = f.ldlt->solve(tmp);
+      f.ldlt->solve(tmp.data(), y.data());
       t_solve += thread_cpu() - t0;
       st.applies.fetch_add(1, std::memory_order_relaxed);
     } else {
@@ -476,7 +467,10 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
   auto t_fact = Clock::now();
   double fact_s = 0;
 
-  int m = opt.slice_eigenpairs > 0 ? opt.slice_eigenpairs : 150;
+  // Eigenpairs per run: ARPACK's re-orthogonalisation grows as n ncv^2 per
+  // run, the per-run overhead (factorisation, overlap) as n; small meshes
+  // favour short runs. Depends on n only, so results never depend on timing.
+  int m = opt.slice_eigenpairs > 0 ? opt.slice_eigenpairs : (n < 8000 ? 40 : 120);
   const bool slice = opt.slicing && N > 3 * m / 2;
 
   std::vector<Factor> factors;
@@ -511,6 +505,8 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
           fresh[k] = 1;
           sigma[k] = table.lambda(target[k]);
         }
+      if (opt.progress)
+        opt.progress(0, 1, "factorised " + std::to_string(table.pts.size() - 1) + " shifts");
       if (ok || iter == 4) break;
     }
     fact_s += seconds_since(t_fact);
@@ -524,7 +520,9 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
       kept.push_back(std::move(f));
     }
     factors = std::move(kept);
-    const int pad = std::max(6, m / 10);
+    // Indices each run covers beyond its share: the overlap in which adjacent
+    // runs must agree, and where the cut is placed at the largest gap.
+    const int pad = 6;
     const int nk = static_cast<int>(factors.size());
     for (int k = 0; k < nk; ++k) {
       const Factor& f = factors[k];
@@ -534,7 +532,7 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
       hi = std::min(n, hi);
       const double d = std::max(f.sigma - table.lambda(lo), table.lambda(hi - 1) - f.sigma);
       double est = table.count(f.sigma + d) - table.count(f.sigma - d);
-      int nev = static_cast<int>(std::ceil(1.1 * est)) + 4;
+      int nev = static_cast<int>(std::ceil(1.05 * est)) + 4;
       nev = std::max(nev, hi - lo + 2);
       nev = std::min(nev, n - 2);
       int ncv = std::min(n, 2 * nev + 1);
@@ -546,7 +544,7 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
   auto t_lz = Clock::now();
   long applies = 0;
   double total = 0;
-  for (auto& r : runs) total += 3.0 * r.ncv;
+  for (auto& r : runs) total += 1.15 * r.ncv;
   out.values.resize(N);
   out.vectors.resize(n, N);
   if (!slice) {
@@ -588,7 +586,7 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
           throw Error("eigen-solve: spectrum slices do not cover the eigenpairs 0.." +
                       std::to_string(N - 1));
         // Rerun everything (cheap to reason about; rare).
-        for (auto& r : runs) total += 3.0 * r.ncv;
+        for (auto& r : runs) total += 1.15 * r.ncv;
         continue;
       }
       // Boundaries: in each overlap, cut at the largest relative gap.

@@ -27,6 +27,8 @@ struct EigenSolveOptions {
   // ARPACK implicit restarts allowed per Lanczos run (iparam(3)).
   int max_iterations = 3000;
   // ARPACK relative accuracy of Ritz values; 0 = machine precision.
+  // (Looser values save a restart now and then but let Lanczos stop before
+  // it has found every copy of a repeated eigenvalue.)
   double tolerance = 0.0;
   // Eigenpairs per Lanczos run when slicing; 0 = automatic.
   int slice_eigenpairs = 0;

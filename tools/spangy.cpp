@@ -106,7 +106,7 @@ void run() {
   with_context(src, [&] { surface_check(m.points, F); });
   const int n = static_cast<int>(m.num_points());
   const int N = opt.eigenpairs;
-  if (N >= n)
+  if (N >= n && opt.eigen_in.empty())
     throw Error(src + ": --eigenpairs " + std::to_string(N) + " must be below the vertex count " +
                 std::to_string(n));
 

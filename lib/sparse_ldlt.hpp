@@ -1,0 +1,41 @@
+// LDL^T factorisation of a sparse symmetric, possibly indefinite matrix
+// (no pivoting, AMD ordering) with its inertia, for shift-invert eigen-solves.
+//
+// Backend: CHOLMOD's simplicial LDL^T when the program is linked with
+// -lcholmod (its triangular solves run about twice as fast as Eigen's on
+// surface Laplacians), otherwise Eigen's SimplicialLDLT. The CHOLMOD symbols
+// are weak references, so the library is optional at link time.
+#pragma once
+#include <memory>
+
+#include "laplace_beltrami.hpp"
+
+namespace foldkit {
+
+class SparseLDLT {
+ public:
+  SparseLDLT();
+  ~SparseLDLT();
+  SparseLDLT(SparseLDLT&&) noexcept;
+  SparseLDLT& operator=(SparseLDLT&&) noexcept;
+
+  // Factors A (#n by #n, both triangles stored). Returns false when the
+  // factorisation breaks down or a pivot is below 1e-13 times the largest
+  // (A is singular or nearly so).
+  bool factor(const SparseMatrixd& A);
+  // Number of negative pivots = number of negative eigenvalues of A
+  // (Sylvester's law of inertia).
+  int negative_pivots() const;
+  // x = A^-1 b; b and x hold n values and must not overlap. Not reentrant:
+  // one caller at a time per object.
+  void solve(const double* b, double* x) const;
+
+  // "cholmod" or "eigen".
+  static const char* backend();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace foldkit

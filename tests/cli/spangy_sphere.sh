@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# spangy on a UV sphere (OFF written here): JSON keys, eigenpair file round
+# trip, --threads independence, vertex output readable by meshio.
+source "${BASH_SOURCE%/*}/helpers/common.sh"
+
+# uv_sphere NLAT NLON RADIUS > file.off
+uv_sphere() {
+  awk -v nlat="$1" -v nlon="$2" -v R="$3" 'BEGIN {
+    pi = atan2(0, -1); nv = (nlat - 1) * nlon + 2; nf = 2 * nlon * (nlat - 1)
+    print "OFF"; print nv, nf, 0
+    printf "%.17g %.17g %.17g\n", 0, 0, R
+    for (i = 1; i < nlat; i++) for (j = 0; j < nlon; j++) {
+      t = pi * i / nlat; p = 2 * pi * j / nlon + 0.3 * i
+      printf "%.17g %.17g %.17g\n", R * sin(t) * cos(p), R * sin(t) * sin(p), R * cos(t)
+    }
+    printf "%.17g %.17g %.17g\n", 0, 0, -R
+    s = nv - 1
+    for (j = 0; j < nlon; j++) print 3, 0, 1 + j, 1 + (j + 1) % nlon
+    for (i = 1; i < nlat - 1; i++) for (j = 0; j < nlon; j++) {
+      a = 1 + (i - 1) * nlon + j; b = 1 + (i - 1) * nlon + (j + 1) % nlon
+      c = a + nlon; d = b + nlon
+      print 3, a, c, d; print 3, a, d, b
+    }
+    for (j = 0; j < nlon; j++) print 3, s, 1 + (nlat - 2) * nlon + (j + 1) % nlon, 1 + (nlat - 2) * nlon + j
+  }'
+}
+uv_sphere 16 24 10 > sphere.off
+
+"$BIN/spangy" sphere.off --eigenpairs 150 -o a.json --eigen-out eig.bin --vertex-out v.vtu -q
+for key in vertices area_mm2 eigenpairs lambda_1 lambda_max band_ranges band_wavelength_mm \
+  band_power relative_power folding_power parcels sum_c2 integral_h2 timings_s; do
+  grep -q "\"$key\"" a.json || fail "key $key missing from JSON"
+done
+grep -q '"vertices": 362' a.json || fail "vertex count"
+# Same spectrum from the saved eigenpairs, and with one or two threads.
+"$BIN/spangy" sphere.off --eigen-in eig.bin -o b.json -q
+"$BIN/spangy" sphere.off --eigenpairs 150 --threads 1 -o c.json -q
+"$BIN/spangy" sphere.off --eigenpairs 150 --threads 2 --slice-eigenpairs 40 -o d.json -q
+"$BIN/spangy" sphere.off --eigenpairs 150 --threads 1 --slice-eigenpairs 40 -o e.json -q
+strip() { sed -n '/"band_power"/,/"parcels"/p' "$1"; }
+[ "$(strip a.json)" = "$(strip b.json)" ] || fail "--eigen-in changed the band powers"
+[ "$(strip a.json)" = "$(strip c.json)" ] || fail "--threads 1 changed the band powers"
+[ "$(strip d.json)" = "$(strip e.json)" ] || fail "--threads changed the sliced band powers"
+# A sphere: nearly all power in B0 (H constant up to discretisation).
+b0=$(sed -n '/"band_power"/{n;p}' a.json | tr -d ' ,')
+awk -v b0="$b0" 'BEGIN { exit !(b0 > 12.0 && b0 < 13.2) }' || fail "B0 power $b0, expected ~ 4 pi"
+# Refuses an eigenpair file made for another mesh.
+uv_sphere 16 24 11 > other.off
+expect_error 1 "different mesh" -- "$BIN/spangy" other.off --eigen-in eig.bin -q
+# Outputs are never overwritten silently.
+expect_error 2 "exists" -- "$BIN/spangy" sphere.off --eigenpairs 20 -o a.json
+if $PY -c "import meshio" 2>/dev/null; then
+  $PY -c "
+import meshio, sys
+m = meshio.read('v.vtu')
+d = m.point_data
+assert len(m.points) == 362
+for k in ['mean_curvature', 'dominant_band', 'band_0', 'band_1']:
+    assert k in d, k
+assert d['dominant_band'].dtype.kind == 'i', d['dominant_band'].dtype
+" || fail "meshio cannot read the vertex output"
+fi
+echo ok
