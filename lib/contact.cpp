@@ -30,17 +30,20 @@ struct PairForce {
 
 Contact::Contact(const Tris& surface_faces, Eigen::Index num_points, double a, double bulk,
                  int hemispheres, int midplane_axis, double midplane_offset,
-                 const Points& X_reference)
+                 const Points& X_reference, double stiffness_factor)
     : faces_(surface_faces),
       num_points_(num_points),
       a_(a),
       bulk_(bulk),
       hs_(0.6 * a),
       hc_(0.2 * a),
-      kc_(10.0 * bulk),
+      kc_(stiffness_factor * bulk),
       hemispheres_(hemispheres),
       axis_(midplane_axis),
       offset_(midplane_offset) {
+  if (!(stiffness_factor > 0.0) || !std::isfinite(stiffness_factor))
+    throw Error("contact: stiffness factor kc/K = " + std::to_string(stiffness_factor) +
+                " is not positive");
   if (!(a > 0.0) || !std::isfinite(a))
     throw Error("contact: mesh spacing a = " + std::to_string(a) + " is not positive");
   if (!(bulk > 0.0) || !std::isfinite(bulk))

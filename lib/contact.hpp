@@ -56,9 +56,11 @@ class Contact {
   // midplane_axis 0..2 and midplane_offset (model units): the plane x[axis] = offset;
   // X_reference: num_points x 3 reference positions, model units (may have
   //   0 rows when hemispheres = 1).
+  // stiffness_factor: kc / K (DESIGN: 10).
   // Throws Error naming the problem for out-of-range indices or parameters.
   Contact(const Tris& surface_faces, Eigen::Index num_points, double a, double bulk,
-          int hemispheres, int midplane_axis, double midplane_offset, const Points& X_reference);
+          int hemispheres, int midplane_axis, double midplane_offset, const Points& X_reference,
+          double stiffness_factor = 10.0);
 
   // True if there is no anchor yet or any surface node of x (#V x 3) is more
   // than 0.5 (hs - hc) from its anchor position.

@@ -67,6 +67,7 @@ Mesh state_to_mesh(const State& s) {
     m.set_field("param_damping", p.damping);
     m.set_field("param_dt_scale", p.dt_scale);
     m.set_field("param_contact", p.contact ? 1.0 : 0.0);
+    m.set_field("param_contact_stiffness", p.contact_stiffness);
     m.set_field("param_bll_model", p.bll_model == BllModel::Wang ? 0.0 : 1.0);
   }
   return m;
@@ -114,6 +115,8 @@ State state_from_mesh(const Mesh& m) {
     p.damping = m.field("param_damping");
     p.dt_scale = m.field("param_dt_scale");
     p.contact = m.field("param_contact") != 0.0;
+    // Absent in states written before the option existed: DESIGN's value.
+    p.contact_stiffness = m.field_or("param_contact_stiffness", 10.0);
     p.bll_model = m.field("param_bll_model") == 0.0 ? BllModel::Wang : BllModel::Tallinen;
   }
   return s;

@@ -37,6 +37,7 @@ struct ModelParams {
   double density = 0.01, damping = 0.5;
   double dt_scale = 1.0;  // dt = 0.05 dt_scale sqrt(density a^2 / bulk)
   bool contact = true;
+  double contact_stiffness = 10.0;  // kc / K
   BllModel bll_model = BllModel::Wang;
 };
 

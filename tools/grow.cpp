@@ -29,7 +29,7 @@ struct Options {
   std::string bll = "wang";
   CLI::Option *o_thick = nullptr, *o_thicken = nullptr, *o_alpha = nullptr, *o_mug = nullptr,
               *o_muw = nullptr, *o_bulk = nullptr, *o_rho = nullptr, *o_damp = nullptr,
-              *o_dts = nullptr, *o_noc = nullptr, *o_bll = nullptr;
+              *o_dts = nullptr, *o_noc = nullptr, *o_bll = nullptr, *o_kc = nullptr;
 } opt;
 
 std::string num(double v) {
@@ -62,6 +62,8 @@ void apply_params(State& s) {
       {opt.o_rho, "--density", &want.density, opt.given.density, 1, ""},
       {opt.o_damp, "--damping", &want.damping, opt.given.damping, 1, ""},
       {opt.o_dts, "--dt-scale", &want.dt_scale, opt.given.dt_scale, 1, ""},
+      {opt.o_kc, "--contact-stiffness", &want.contact_stiffness, opt.given.contact_stiffness, 1,
+       ""},
   };
   std::vector<std::string> changed;
   for (const Item& it : items) {
@@ -99,7 +101,7 @@ void apply_params(State& s) {
     warn("overriding stored parameters: " + list);
   }
   for (double v : {want.thickness_initial, want.alpha, want.mu_grey, want.mu_white, want.bulk,
-                   want.density, want.dt_scale})
+                   want.density, want.dt_scale, want.contact_stiffness})
     if (!(v > 0) || !std::isfinite(v))
       throw UsageError("model parameters must be positive and finite");
   if (!(want.thickening >= 0) || !(want.damping >= 0))
@@ -157,6 +159,9 @@ void usage(CLI::App& app) {
   opt.o_dts = app.add_option("--dt-scale", opt.given.dt_scale,
                              "time step factor: dt = 0.05 dt_scale sqrt(rho a^2 / K)")
                   ->capture_default_str();
+  opt.o_kc = app.add_option("--contact-stiffness", opt.given.contact_stiffness,
+                            "contact penalty stiffness kc / K (force kc a^2 (hc - d) / hc)")
+                 ->capture_default_str();
   opt.o_noc = app.add_flag("--no-contact", opt.no_contact,
                            "disable self-contact and the midplane constraint");
   opt.o_bll =
