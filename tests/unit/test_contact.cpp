@@ -16,6 +16,16 @@
 #include "point_triangle_distance.hpp"
 #include "spatial_hash.hpp"
 
+namespace {
+// A plain loop: Eigen's vectorised abs/max reductions trip a false
+// -Wmaybe-uninitialized in GCC 12's AVX-512 headers.
+bool all_zero(const foldkit::Points& P) {
+  for (Eigen::Index i = 0; i < P.size(); ++i)
+    if (P.data()[i] != 0.0) return false;
+  return true;
+}
+}  // namespace
+
 using namespace foldkit;
 using Eigen::Vector3d;
 
@@ -349,7 +359,7 @@ TEST(Contact, ForceLawAndDirection) {
   x(3, 2) = 0.21 * a;
   F.setZero();
   c.add_forces(x, F);
-  EXPECT_TRUE((F.array() == 0.0).all());
+  EXPECT_TRUE(all_zero(F));
   EXPECT_EQ(c.active_pairs(x), 0u);
 }
 
@@ -519,14 +529,14 @@ TEST(Contact, MidplanePushesCrossedNodesBack) {
   EXPECT_NEAR(F(0, 1), -(0.1 * a) / hc * a * a * K, 1e-15);
   EXPECT_NEAR(F(9, 1), (0.05 * a) / hc * a * a * K, 1e-15);
   F(0, 1) = F(9, 1) = 0.0;
-  EXPECT_TRUE((F.array() == 0.0).all());  // node 3 stayed, node 6 in the band
+  EXPECT_TRUE(all_zero(F));  // node 3 stayed, node 6 in the band
   EXPECT_EQ(whole.midplane_crossings(x), 2u);
 
   Contact half(f, 12, a, K, 1, 1, off, X);
   half.rebuild(x);
   Points G = Points::Zero(12, 3);
   half.add_forces(x, G);
-  EXPECT_TRUE((G.array() == 0.0).all());
+  EXPECT_TRUE(all_zero(G));
 }
 
 TEST(Contact, RejectsBadInput) {
