@@ -470,7 +470,7 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
   // Eigenpairs per run: ARPACK's re-orthogonalisation grows as n ncv^2 per
   // run, the per-run overhead (factorisation, overlap) as n; small meshes
   // favour short runs. Depends on n only, so results never depend on timing.
-  int m = opt.slice_eigenpairs > 0 ? opt.slice_eigenpairs : (n < 8000 ? 40 : 120);
+  int m = opt.slice_eigenpairs > 0 ? opt.slice_eigenpairs : (n < 8000 ? 40 : 100);
   const bool slice = opt.slicing && N > 3 * m / 2;
 
   std::vector<Factor> factors;

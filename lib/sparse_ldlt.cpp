@@ -1,62 +1,48 @@
 #include "sparse_ldlt.hpp"
 
-#include <suitesparse/cholmod.h>
-
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 
 #include "error.hpp"
 
-// Optional at link time: null unless -lcholmod is linked.
-#pragma weak cholmod_start
-#pragma weak cholmod_finish
-#pragma weak cholmod_analyze
-#pragma weak cholmod_factorize
-#pragma weak cholmod_free_factor
-#pragma weak cholmod_solve2
-#pragma weak cholmod_free_dense
+#ifndef FOLDKIT_CHOLMOD
+#define FOLDKIT_CHOLMOD 0
+#endif
+#if FOLDKIT_CHOLMOD
+#include <suitesparse/cholmod.h>
+#endif
 
 namespace foldkit {
 
-namespace {
-bool have_cholmod() {
-  return &cholmod_start != nullptr && &cholmod_solve2 != nullptr;
-}
-}  // namespace
+using EigenLDLT = Eigen::SimplicialLDLT<SparseMatrixd, Eigen::Lower, Eigen::AMDOrdering<int>>;
 
 struct SparseLDLT::Impl {
   int n = 0, negative = 0;
-  // Eigen backend
-  std::unique_ptr<Eigen::SimplicialLDLT<SparseMatrixd, Eigen::Lower, Eigen::AMDOrdering<int>>> eig;
-  // CHOLMOD backend
-  bool chol = false;
+  std::unique_ptr<EigenLDLT> eig;
+#if FOLDKIT_CHOLMOD
   cholmod_common common;
-  SparseMatrixd lower;  // kept: CHOLMOD reads it during factorisation only
+  SparseMatrixd lower;
   cholmod_factor* factor = nullptr;
   mutable cholmod_dense *X = nullptr, *Y = nullptr, *E = nullptr;
-
   Impl() {
-    chol = have_cholmod();
-    if (chol) {
-      cholmod_start(&common);
-      common.supernodal = CHOLMOD_SIMPLICIAL;
-      common.final_ll = 0;  // keep LDL^T: A may be indefinite
-      common.nmethods = 1;
-      common.method[0].ordering = CHOLMOD_AMD;
-      common.postorder = 1;
-      common.print = 0;
-      common.error_handler = nullptr;
-    }
+    cholmod_start(&common);
+    common.supernodal = CHOLMOD_SIMPLICIAL;
+    common.final_ll = 0;  // keep LDL^T: the matrix may be indefinite
+    common.nmethods = 1;
+    common.method[0].ordering = CHOLMOD_AMD;
+    common.postorder = 1;
+    common.print = 0;
+    common.error_handler = nullptr;
   }
   ~Impl() {
-    if (chol) {
-      if (factor) cholmod_free_factor(&factor, &common);
-      if (X) cholmod_free_dense(&X, &common);
-      if (Y) cholmod_free_dense(&Y, &common);
-      if (E) cholmod_free_dense(&E, &common);
-      cholmod_finish(&common);
-    }
+    if (factor) cholmod_free_factor(&factor, &common);
+    if (X) cholmod_free_dense(&X, &common);
+    if (Y) cholmod_free_dense(&Y, &common);
+    if (E) cholmod_free_dense(&E, &common);
+    cholmod_finish(&common);
   }
+#endif
 };
 
 SparseLDLT::SparseLDLT() : impl_(std::make_unique<Impl>()) {}
@@ -65,7 +51,7 @@ SparseLDLT::SparseLDLT(SparseLDLT&&) noexcept = default;
 SparseLDLT& SparseLDLT::operator=(SparseLDLT&&) noexcept = default;
 
 const char* SparseLDLT::backend() {
-  return have_cholmod() ? "cholmod" : "eigen";
+  return FOLDKIT_CHOLMOD ? "cholmod" : "eigen";
 }
 
 bool SparseLDLT::factor(const SparseMatrixd& A) {
@@ -78,42 +64,41 @@ bool SparseLDLT::factor(const SparseMatrixd& A) {
     dmax = std::max(dmax, std::abs(d));
     dmin = std::min(dmin, std::abs(d));
   };
-  if (m.chol) {
-    m.lower = A.triangularView<Eigen::Lower>();
-    m.lower.makeCompressed();
-    cholmod_sparse S;
-    S.nrow = S.ncol = static_cast<std::size_t>(m.n);
-    S.nzmax = static_cast<std::size_t>(m.lower.nonZeros());
-    S.p = m.lower.outerIndexPtr();
-    S.i = m.lower.innerIndexPtr();
-    S.nz = nullptr;
-    S.x = m.lower.valuePtr();
-    S.z = nullptr;
-    S.stype = -1;  // lower triangle stored
-    S.itype = CHOLMOD_INT;
-    S.xtype = CHOLMOD_REAL;
-    S.dtype = CHOLMOD_DOUBLE;
-    S.sorted = 1;
-    S.packed = 1;
-    if (m.factor) cholmod_free_factor(&m.factor, &m.common);
-    m.factor = cholmod_analyze(&S, &m.common);
-    if (!m.factor)
-      throw Error("CHOLMOD analysis failed (status " + std::to_string(m.common.status) + ")");
-    if (!cholmod_factorize(&S, m.factor, &m.common) || m.common.status != CHOLMOD_OK ||
-        m.factor->minor < m.factor->n)
-      return false;
-    // Simplicial LDL^T: D is the diagonal entry at the head of each column.
-    const int* p = static_cast<const int*>(m.factor->p);
-    const double* x = static_cast<const double*>(m.factor->x);
-    for (int j = 0; j < m.n; ++j) pivot(x[p[j]]);
-  } else {
-    m.eig = std::make_unique<
-        Eigen::SimplicialLDLT<SparseMatrixd, Eigen::Lower, Eigen::AMDOrdering<int>>>();
-    m.eig->compute(A);
-    if (m.eig->info() != Eigen::Success) return false;
-    const Eigen::VectorXd& D = m.eig->vectorD();
-    for (Eigen::Index i = 0; i < D.size(); ++i) pivot(D[i]);
-  }
+#if FOLDKIT_CHOLMOD
+  m.lower = A.triangularView<Eigen::Lower>();
+  m.lower.makeCompressed();
+  cholmod_sparse S;
+  S.nrow = S.ncol = static_cast<std::size_t>(m.n);
+  S.nzmax = static_cast<std::size_t>(m.lower.nonZeros());
+  S.p = m.lower.outerIndexPtr();
+  S.i = m.lower.innerIndexPtr();
+  S.nz = nullptr;
+  S.x = m.lower.valuePtr();
+  S.z = nullptr;
+  S.stype = -1;  // lower triangle stored
+  S.itype = CHOLMOD_INT;
+  S.xtype = CHOLMOD_REAL;
+  S.dtype = CHOLMOD_DOUBLE;
+  S.sorted = 1;
+  S.packed = 1;
+  if (m.factor) cholmod_free_factor(&m.factor, &m.common);
+  m.factor = cholmod_analyze(&S, &m.common);
+  if (!m.factor)
+    throw Error("CHOLMOD analysis failed (status " + std::to_string(m.common.status) + ")");
+  if (!cholmod_factorize(&S, m.factor, &m.common) || m.common.status != CHOLMOD_OK ||
+      m.factor->minor < m.factor->n)
+    return false;
+  // Simplicial LDL^T: D sits at the head of each column of L.
+  const int* p = static_cast<const int*>(m.factor->p);
+  const double* x = static_cast<const double*>(m.factor->x);
+  for (int j = 0; j < m.n; ++j) pivot(x[p[j]]);
+#else
+  m.eig = std::make_unique<EigenLDLT>();
+  m.eig->compute(A);
+  if (m.eig->info() != Eigen::Success) return false;
+  const Eigen::VectorXd& D = m.eig->vectorD();
+  for (Eigen::Index i = 0; i < D.size(); ++i) pivot(D[i]);
+#endif
   return std::isfinite(dmax) && dmin > 1e-13 * dmax;
 }
 
@@ -123,26 +108,26 @@ int SparseLDLT::negative_pivots() const {
 
 void SparseLDLT::solve(const double* b, double* x) const {
   const Impl& m = *impl_;
-  if (m.chol) {
-    cholmod_dense Bd;
-    Bd.nrow = static_cast<std::size_t>(m.n);
-    Bd.ncol = 1;
-    Bd.nzmax = Bd.nrow;
-    Bd.d = Bd.nrow;
-    Bd.x = const_cast<double*>(b);
-    Bd.z = nullptr;
-    Bd.xtype = CHOLMOD_REAL;
-    Bd.dtype = CHOLMOD_DOUBLE;
-    auto& common = const_cast<cholmod_common&>(m.common);
-    if (!cholmod_solve2(CHOLMOD_A, m.factor, &Bd, nullptr, &m.X, nullptr, &m.Y, &m.E, &common))
-      throw Error("CHOLMOD solve failed (status " + std::to_string(common.status) + ")");
-    const double* r = static_cast<const double*>(m.X->x);
-    std::copy(r, r + m.n, x);
-  } else {
-    Eigen::Map<const Eigen::VectorXd> bv(b, m.n);
-    Eigen::Map<Eigen::VectorXd> xv(x, m.n);
-    xv = m.eig->solve(bv);
-  }
+#if FOLDKIT_CHOLMOD
+  cholmod_dense Bd;
+  Bd.nrow = static_cast<std::size_t>(m.n);
+  Bd.ncol = 1;
+  Bd.nzmax = Bd.nrow;
+  Bd.d = Bd.nrow;
+  Bd.x = const_cast<double*>(b);
+  Bd.z = nullptr;
+  Bd.xtype = CHOLMOD_REAL;
+  Bd.dtype = CHOLMOD_DOUBLE;
+  auto& common = const_cast<cholmod_common&>(m.common);
+  if (!cholmod_solve2(CHOLMOD_A, m.factor, &Bd, nullptr, &m.X, nullptr, &m.Y, &m.E, &common))
+    throw Error("CHOLMOD solve failed (status " + std::to_string(common.status) + ")");
+  const double* r = static_cast<const double*>(m.X->x);
+  std::copy(r, r + m.n, x);
+#else
+  Eigen::Map<const Eigen::VectorXd> bv(b, m.n);
+  Eigen::Map<Eigen::VectorXd> xv(x, m.n);
+  xv = m.eig->solve(bv);
+#endif
 }
 
 }  // namespace foldkit

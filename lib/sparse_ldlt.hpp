@@ -1,10 +1,9 @@
 // LDL^T factorisation of a sparse symmetric, possibly indefinite matrix
 // (no pivoting, AMD ordering) with its inertia, for shift-invert eigen-solves.
 //
-// Backend: CHOLMOD's simplicial LDL^T when the program is linked with
-// -lcholmod (its triangular solves run about twice as fast as Eigen's on
-// surface Laplacians), otherwise Eigen's SimplicialLDLT. The CHOLMOD symbols
-// are weak references, so the library is optional at link time.
+// Backend: CHOLMOD's simplicial LDL^T when built with -DFOLDKIT_CHOLMOD=1
+// and linked with -lcholmod (its triangular solves run about twice as fast as
+// Eigen's on surface Laplacians), otherwise Eigen's SimplicialLDLT.
 #pragma once
 #include <memory>
 
