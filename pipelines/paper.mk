@@ -16,9 +16,18 @@ R      ?= results/paper
 Q      := --quiet --force
 SPANGY_OPTS ?= --eigenpairs 1500
 
-# Mesh resolution per thickness: surface spacing in model units (1 unit =
-# 59 mm). Why these values: results/paper/README.md.
-SPACING_DEFAULT ?= 0.03
+# Mesh resolution per thickness: surface spacing a = 1.3 Hi (model units,
+# 1 unit = 59 mm), the ratio of Tallinen's own brain mesh (a = 0.055 for
+# H = 0.042), clamped to [0.025, 0.06] so the thinnest cortex stays within
+# this machine's budget and the thickest keeps a smooth surface. Why:
+# results/paper/README.md.
+SPACING_0.74 ?= 0.025
+SPACING_1.48 ?= 0.0326
+SPACING_1.98 ?= 0.0436
+SPACING_2.48 ?= 0.0547
+SPACING_2.98 ?= 0.06
+SPACING_5.96 ?= 0.06
+SPACING_DEFAULT ?= 0.05
 spacing = $(or $(SPACING_$(1)),$(SPACING_DEFAULT))
 
 define hi_rules
@@ -47,8 +56,9 @@ $(foreach h,$(HI),$(foreach p,$(call pairs,$(GA)),$(eval $(call grow_rule,$(h),$
 %/spangy.json: %/surface-wang.vtu $(BIN)/spangy
 	@echo "[paper] spangy $(*:$(W)/%=%)"
 	@$(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
+# One scale for every picture (0.17 mm per pixel), so growth shows.
 %/lateral.png: %/surface-wang.vtu $(BIN)/render
-	@$(BIN)/render $< --view lateral $(Q) -o $@
+	@$(BIN)/render $< --view lateral --width 720 --height 480 --fixed-scale 0.17 $(Q) -o $@
 
 dirs      := $(foreach h,$(HI),$(foreach g,$(GA),$(W)/Hi$(h)/GA$(g)))
 rows      := $(foreach h,$(HI),$(foreach g,$(GA),$(h),$(W)/Hi$(h)/GA$(g)/surface-wang.vtu,$(W)/Hi$(h)/GA$(g)/gi.json,$(W)/Hi$(h)/GA$(g)/spangy.json))
@@ -57,7 +67,8 @@ vol_wang  := $(foreach h,$(filter $(VOL_HI),$(HI)),$(foreach g,$(GA),$(W)/Hi$(h)
 vol_tall  := $(vol_wang:%-wang.vtu=%-tallinen.vtu)
 morpho    := $(foreach h,$(HI),$(foreach g,$(filter $(MORPHO_GA),$(GA)),$(W)/Hi$(h)/GA$(g)/lateral.png))
 
-all: $(R)/table.csv $(R)/folding_power.md $(R)/volume_fit.json $(R)/morphology.png $(R)/runtimes.csv
+all: $(R)/table.csv $(R)/folding_power.md $(R)/volume_fit.json $(R)/morphology.png $(R)/runtimes.csv \
+     $(R)/gi.png $(R)/b6_power.png $(R)/folding_power.png
 	@cat $(R)/folding_power.md
 
 $(R)/table.csv $(R)/folding_power.md &: $(measures) $(BIN)/study-table
@@ -70,11 +81,21 @@ $(R)/volume_fit.json: $(vol_wang) $(vol_tall) $(BIN)/volume-fit
 
 $(R)/morphology.png: $(morpho) $(BIN)/montage
 	@mkdir -p $(R)
-	@$(BIN)/montage $(morpho) --columns $(words $(filter $(MORPHO_GA),$(GA))) $(Q) -o $@
+	@$(BIN)/montage $(morpho) --columns $(words $(filter $(MORPHO_GA),$(GA))) \
+	  $(foreach h,$(HI),--row-label "Hi $(h) mm") $(foreach g,$(filter $(MORPHO_GA),$(GA)),--col-label "GA $(g)") \
+	  --title "Lateral view, Wang BLL zoom, same scale" $(Q) -o $@
+
+plot = gnuplot -e "table='$(R)/table.csv'; out='$(1)'; col=$(2); ylab='$(3)'; his='$(HI)'; logy=$(4)" pipelines/plots/by_thickness.gp
+$(R)/gi.png: $(R)/table.csv pipelines/plots/by_thickness.gp
+	@$(call plot,$@.tmp.png,6,3D gyrification index,0) && mv $@.tmp.png $@
+$(R)/b6_power.png: $(R)/table.csv pipelines/plots/by_thickness.gp
+	@$(call plot,$@.tmp.png,13,B6 power,1) && mv $@.tmp.png $@
+$(R)/folding_power.png: $(R)/table.csv pipelines/plots/by_thickness.gp
+	@$(call plot,$@.tmp.png,14,folding power B4+B5+B6,1) && mv $@.tmp.png $@
 
 $(R)/runtimes.csv: $(foreach d,$(dirs),$(d)/state.vtu)
 	@mkdir -p $(R)
 	@{ echo "Hi_mm,GA,seconds"; for h in $(HI); do for g in $(GA); do \
-	   echo "$$h,$$g,$$(cat $(W)/Hi$$h/GA$$g/seconds.txt)"; done; done; } > $@.tmp && mv $@.tmp $@
+	   echo "$$h,$$g,$$(tail -n1 $(W)/Hi$$h/GA$$g/seconds.txt)"; done; done; } > $@.tmp && mv $@.tmp $@
 
 .PHONY: all

@@ -6,7 +6,8 @@
 # slam example surface and lh.gii (band powers against the largest N run).
 # Runs are serial (one spangy at a time, 2 threads): timings are wall clock
 # beside CPU seconds. Existing run files are kept, so an interrupted grid
-# resumes; delete $(W) to measure afresh.
+# resumes; delete $(W) to measure afresh. A failed spangy run is a result
+# too: its message goes to $(R)/spangy_accuracy.failures.txt.
 include pipelines/common.mk
 .NOTPARALLEL:
 
@@ -22,17 +23,20 @@ RUN    := pipelines/spangy_accuracy/run.sh
 # multiplet l = sqrt(N) - 1; 26 gives lambda_25 of spectra.md's table.
 ICO_N_2 ?= 26 100
 ICO_N_3 ?= 26 100 400
-ICO_N_4 ?= 26 100 400 900
+ICO_N_4 ?= 26 100 400 900 1600
 ICO_N_5 ?= 100 400 900
 ICO_N_6 ?= 100 400
 ICO_S   := 2 3 4 5 6
 # Bump r = 1 + E Y_L0: L(L+1) = 272 lies in B4 (128..512 for lambda_1 = 2);
-# N = 600 reaches lambda = 600, so B4 is complete on every mesh.
+# N = 600 reaches lambda = 600, so B4 is complete on every mesh. E small so
+# that H - 1 stays within +-0.08 (first order theory within a few %); no
+# z-score clipping (Y_L0 peaks at the poles at z = 4: clipping would cut the
+# bump's power by an amount that depends on which vertices sit there).
 BUMP_L  ?= 16
-BUMP_E  ?= 0.002
+BUMP_E  ?= 0.0005
 BUMP_S  ?= 3 4 5 6
 BUMP_N  ?= 600
-SLAM_N  ?= 100 200 400 800 1200 2000 2300
+SLAM_N  ?= 100 200 400 800 1200 1800 2000 2300
 LH_N    ?= 500 1000 2500
 HEAD_N  ?= 1500
 
@@ -40,7 +44,7 @@ BUMP := bump-l$(BUMP_L)-e$(BUMP_E)
 STAMPS := $(ICO_S:%=$(W)/ico-s%.done) $(BUMP_S:%=$(W)/$(BUMP)-s%.done) \
           $(W)/slam_example_mesh.done $(W)/lh.done
 
-all: $(R)/spangy_accuracy.png $(R)/spangy_accuracy.csv
+all: $(R)/spangy_accuracy.png $(R)/spangy_accuracy.csv $(R)/spangy_accuracy.failures.txt
 
 $(W)/ico-s%.vtu: $(BIN)/shape-gen
 	@mkdir -p $(@D)
@@ -51,23 +55,28 @@ $(W)/$(BUMP)-s%.vtu: $(BIN)/shape-gen
 	  --bump-amplitude $(BUMP_E) -o $@
 
 $(W)/ico-s%.done: $(W)/ico-s%.vtu $(BIN)/spangy $(RUN)
-	$(RUN) $(BIN) ico-s$* $< $(W)/runs $(REPS) $(ICO_N_$*)
+	$(RUN) $(BIN) ico-s$* $< $(W)/runs $(REPS) $(ICO_N_$*) || true
 	@touch $@
 $(W)/$(BUMP)-s%.done: $(W)/$(BUMP)-s%.vtu $(BIN)/spangy $(RUN)
-	$(RUN) $(BIN) $(BUMP)-s$* $< $(W)/runs $(REPS) $(BUMP_N)
+	SPANGY_OPTS=--no-clip $(RUN) $(BIN) $(BUMP)-s$* $< $(W)/runs $(REPS) $(BUMP_N) || true
 	@touch $@
 $(W)/slam_example_mesh.done: $(SHARED)/data/slam_example_mesh.gii $(BIN)/spangy $(RUN)
-	$(RUN) $(BIN) slam_example_mesh $< $(W)/runs $(REPS) $(SLAM_N)
-	$(RUN) $(BIN) slam_example_mesh $< $(W)/runs $(HEAD_REPS) $(HEAD_N)
+	$(RUN) $(BIN) slam_example_mesh $< $(W)/runs $(REPS) $(SLAM_N) || true
+	$(RUN) $(BIN) slam_example_mesh $< $(W)/runs $(HEAD_REPS) $(HEAD_N) || true
 	@touch $@
 $(W)/lh.done: $(SHARED)/data/lh.gii $(BIN)/spangy $(RUN)
-	$(RUN) $(BIN) lh $< $(W)/runs $(REPS) $(LH_N)
-	$(RUN) $(BIN) lh $< $(W)/runs $(HEAD_REPS) $(HEAD_N)
+	$(RUN) $(BIN) lh $< $(W)/runs $(REPS) $(LH_N) || true
+	$(RUN) $(BIN) lh $< $(W)/runs $(HEAD_REPS) $(HEAD_N) || true
 	@touch $@
 
 $(R)/spangy_accuracy.csv: $(STAMPS) pipelines/spangy_accuracy/collect.jq
 	@mkdir -p $(@D)
 	jq -s -r -f pipelines/spangy_accuracy/collect.jq $(W)/runs/*.json > $@.tmp
+	@mv $@.tmp $@
+
+$(R)/spangy_accuracy.failures.txt: $(R)/spangy_accuracy.csv
+	@for f in $(W)/runs/*.failed; do [ -e "$$f" ] || continue; \
+	  printf '%s: ' "$$(basename $$f .failed)"; cat "$$f"; done > $@.tmp
 	@mv $@.tmp $@
 
 $(R)/spangy_accuracy.png: $(R)/spangy_accuracy.csv pipelines/spangy_accuracy/plot.gp

@@ -3,7 +3,7 @@
 # Run as root (or with sudo available). Called by make deps / test / demo / bench.
 set -euo pipefail
 pkgs=(
-  g++ make git
+  g++ make git time
   libeigen3-dev      # dense/sparse linear algebra, sparse LDL^T
   libcgal-dev        # Mesh_3 tetrahedralisation, convex_hull_3, AABB trees
   libgmp-dev libmpfr-dev  # exact arithmetic CGAL links against

@@ -40,7 +40,7 @@ plot csv using (pick("lh", "err_folding") == pick("lh", "err_folding") ? column(
      csv using (column("wall_s")):(pick("lh", "err_folding")):(lbl("lh", "err_folding")) with labels offset 0.8,0.8 font "sans,9" notitle, \
      csv using (column("wall_s")):(pick("slam_example_mesh", "err_folding")):(lbl("slam_example_mesh", "err_folding")) with labels offset 0.8,0.8 font "sans,9" notitle
 
-set title sprintf("icosphere + %s Y_{16,0} bump, N=600: power of B4\nagainst first order theory and the finest mesh (s=6)", "0.002")
+set title "icosphere r = 1 + 0.0005 Y_{16,0}, N=600, no clip: power of B4\nagainst first order theory and the finest mesh (s=6)"
 set yrange [1e-4:2]
 bump(c) = (strstrt(strcol("mesh"), "bump-") == 1 && column(c) > 0) ? column(c) : NaN
 vl(c) = (strstrt(strcol("mesh"), "bump-") == 1 && column(c) > 0) ? sprintf("%d v", column("vertices")) : ""
