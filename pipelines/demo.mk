@@ -2,6 +2,7 @@
 # measured at every GA. States go to $(W) (large, not committed); tables,
 # charts and pictures to $(R).
 include pipelines/common.mk
+.DEFAULT_GOAL := all
 
 HI        ?= 2.48
 GA        ?= 22 24 26 28 29 30 32 34

@@ -6,6 +6,7 @@
 # Layout: $(W)/Hi<h>/GA<g>/{state.vtu, surface-wang.vtu, surface-tallinen.vtu,
 # gi.json, spangy.json, seconds.txt}.
 include pipelines/common.mk
+.DEFAULT_GOAL := all
 
 HI     ?= 0.74 1.48 1.98 2.48 2.98 5.96
 GA     ?= 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40
