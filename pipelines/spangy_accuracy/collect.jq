@@ -40,16 +40,17 @@ def fold: bp(4) + bp(5) + bp(6);
    | (($r.eigenpairs - 1) | sqrt | floor) as $l
    | (if $bump then ($r.mesh | capture("bump-l(?<l>[0-9]+)-e(?<e>[0-9.]+)-s") | {l: (.l | tonumber), e: (.e | tonumber)}) else null end) as $b
    | (if $bump then ($all | map(select(.mesh | startswith($r.mesh | sub("-s[0-9]+$"; "-s")))) | map(select(.eigenpairs == $r.eigenpairs)) | max_by(.vertices)) else null end) as $fine
-   # the band that holds L(L+1) (unit sphere, lambda_1 near 2)
-   | (if $bump then ($r.band_ranges | to_entries | map(select(.key > 0 and .value[0] <= ($b.l * ($b.l + 1)) and ($b.l * ($b.l + 1)) <= .value[1] + 1e9 and .value[1] >= .value[0])) | map(.key) | .[0]) else null end) as $bk
+   # the band that holds L(L+1): k = floor(log4(L(L+1) / lambda_1)) + 1
+   | (if $bump then (((($b.l * ($b.l + 1)) / $r.lambda_1) | log) / (4 | log) | floor) + 1 else null end) as $bk
    | [ $r.mesh, $r.vertices, $r.eigenpairs, $r.runs, $r.wall, $r.cpu, $r.fac, $r.lan, $r.curv,
        $r.asm, $r.spec, $r.eigen_solver.slices, ($r.rss / 1024 | floor), $r.loadmax,
        $r.lambda_1, $r.lambda_max, ($r.lambda_max / $r.lambda_1), ($r.band_power | length) ]
      + [range(0; 8) as $k | if $k < ($r.band_power | length) then $r.band_power[$k] else null end]
      + [ ($r | fold), ($r.sum_c2 / $r.integral_h2), $r.ref.eigenpairs ]
-     + [range(1; 7) as $k | rel($r | bp($k); $r.ref | bp($k))]
-     + [ rel($r | fold; $r.ref | fold),
-         ([range(1; 6) as $k | rel($r | bp($k); $r.ref | bp($k))] | map(select(. != null)) | max),
+     # a plain sphere has H constant: bands 1.. hold rounding noise only
+     + [range(1; 7) as $k | if $ico then null else rel($r | bp($k); $r.ref | bp($k)) end]
+     + [ (if $ico then null else rel($r | fold; $r.ref | fold) end),
+         (if $ico then null else [range(1; 6) as $k | rel($r | bp($k); $r.ref | bp($k))] | map(select(. != null)) | max end),
          (if $ico then rel($r.lambda_1; 2) else null end),
          (if $ico then rel($r.lambda_max; $l * ($l + 1)) else null end),
          (if $ico then $l else null end),
