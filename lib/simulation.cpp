@@ -34,6 +34,8 @@ const State& checked(const State& s) {
   if (s.y.size() != nv) bad("distance_to_surface", s.y.size(), nv);
   if (s.contact_anchor.rows() != 0 && s.contact_anchor.rows() != nv)
     bad("contact_anchor", s.contact_anchor.rows(), nv);
+  if (s.velocity_mask.rows() != 0 && s.velocity_mask.rows() != nv)
+    bad("velocity_mask", s.velocity_mask.rows(), nv);
   if (s.tet_normal.rows() != nt) bad("tet_normal", s.tet_normal.rows(), nt);
   if (s.growth_mask.size() != nt) bad("growth_mask", s.growth_mask.size(), nt);
   if (!s.params_set) throw Error("model parameters are not set in the state");
@@ -85,12 +87,13 @@ Simulation::Simulation(const State& s, long long start_step)
       body_(X_, tets_, normal_, y_, mask_, p_) {
   if (!(dt_ > 0) || !std::isfinite(dt_)) throw Error("time step is not positive and finite");
   if (p_.contact) {
-    contact_ = std::make_unique<Contact>(boundary_faces(tets_), X_.rows(), a_, p_.bulk,
-                                         s.hemispheres, s.midplane_axis, s.midplane_offset, X_,
-                                         p_.contact_stiffness);
+    contact_ =
+        std::make_unique<Contact>(boundary_faces(tets_), X_.rows(), a_, p_.bulk, s.hemispheres,
+                                  s.midplane_axis, s.midplane_offset, X_, p_.contact_stiffness);
     if (s.contact_anchor.rows() > 0)
       contact_->rebuild(permute_rows(s.contact_anchor, order_.old_of_new));
   }
+  if (s.velocity_mask.rows() > 0) vmask_ = permute_rows(s.velocity_mask, order_.old_of_new);
   f_.resize(X_.rows(), 3);
 }
 
@@ -135,6 +138,8 @@ void Simulation::advance(StepLog* log) {
   const bool par = nv >= kParallelMinNodes;
   if (log) ke_.assign(nv, 0.0);
   double* kep = log ? ke_.data() : nullptr;
+  // Boundary conditions: masked velocity components stay 0 (so do positions).
+  const double* mk = vmask_.rows() > 0 ? vmask_.data() : nullptr;
 #pragma omp parallel for schedule(static) reduction(max : vmax2) if (par)
   for (int i = 0; i < nv; ++i) {
     const double V0 = vn0[i], inv_m = 1.0 / (rho * V0);
@@ -142,7 +147,8 @@ void Simulation::advance(StepLog* log) {
     for (int c = 0; c < 3; ++c) {
       const double v0 = vp[3 * i + c];
       const double f = fp[3 * i + c] - gamma * V0 * v0;
-      const double v = v0 + f * inv_m * dt;
+      double v = v0 + f * inv_m * dt;
+      if (mk) v *= mk[3 * i + c];
       if (kep) kep[i] += 0.5 * rho * V0 * v0 * v;
       vp[3 * i + c] = v;
       xp[3 * i + c] += v * dt;

@@ -6,6 +6,7 @@
 //   f   = -dE/dx(x_n; t) + contact(x_n)        (elastic_body.hpp, contact.hpp)
 //   f  -= gamma Vn0 v                          damping, as Tallinen's code
 //   v  += f / m dt,  m = rho Vn0               (Vn0: grown reference nodal volume)
+//   v  *= velocity_mask                        (only when the state has one)
 //   x  += v dt
 // The damping force is gamma Vn0 v (vema.cpp and the BrainGrowth port:
 // Ft -= Vt*gamma*Vn0), i.e. a rate gamma / rho = 50 per unit t with the
@@ -87,6 +88,7 @@ class Simulation {
   long long step_;
   NodeOrder order_;
   Points X_, x_, v_, normal_, f_;
+  Points vmask_;  // #V x 3 velocity factors, or 0 rows (no constraint)
   Tets tets_;
   Eigen::VectorXd y_, mask_;
   ElasticBody body_;

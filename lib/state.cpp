@@ -1,6 +1,7 @@
 #include "state.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "error.hpp"
 #include "mesh_io.hpp"
@@ -38,6 +39,7 @@ Mesh state_to_mesh(const State& s) {
   m.point_data["velocity"] = from_points(s.v);
   m.point_data["distance_to_surface"] = from_vector(s.y);
   if (s.contact_anchor.rows() > 0) m.point_data["contact_anchor"] = from_points(s.contact_anchor);
+  if (s.velocity_mask.rows() > 0) m.point_data["velocity_mask"] = from_points(s.velocity_mask);
   m.cell_data["tet_normal"] = from_points(s.tet_normal);
   m.cell_data["growth_mask"] = from_vector(s.growth_mask);
   m.set_field("t", s.t);
@@ -83,6 +85,13 @@ State state_from_mesh(const Mesh& m) {
   s.y = to_vector(m.point_array("distance_to_surface", 1));
   if (m.point_data.count("contact_anchor"))
     s.contact_anchor = to_points(m.point_array("contact_anchor", 3));
+  if (m.point_data.count("velocity_mask")) {
+    s.velocity_mask = to_points(m.point_array("velocity_mask", 3));
+    for (Eigen::Index i = 0; i < s.velocity_mask.size(); ++i)
+      if (!(s.velocity_mask.data()[i] >= 0.0 && s.velocity_mask.data()[i] <= 1.0))
+        throw Error("point data 'velocity_mask' has a value outside [0, 1] at node " +
+                    std::to_string(i / 3));
+  }
   s.tet_normal = to_points(m.cell_array("tet_normal", 3));
   s.growth_mask = to_vector(m.cell_array("growth_mask", 1));
   s.t = m.field("t");

@@ -9,6 +9,9 @@
 //   point  distance_to_surface  y in the reference configuration    #V
 //   point  contact_anchor       surface positions at the last contact-list
 //                               rebuild (grow's bookkeeping; optional)  #V x 3
+//   point  velocity_mask        optional per-component velocity factor in
+//                               [0, 1] (0 = fixed, e.g. boundary conditions);
+//                               grow multiplies v by it after every update #V x 3
 //   cell   tet_normal           unit normal n of each tet           #T x 3
 //   cell   growth_mask          gr in [0, 1]                        #T
 //   field  t GA step            the clock (step is the global step index)
@@ -42,12 +45,13 @@ struct ModelParams {
 };
 
 struct State {
-  Points x, X, v;                // #V x 3
-  Eigen::VectorXd y;             // #V distance to surface (reference)
-  Points contact_anchor;         // #V x 3, or 0 rows when no list was built yet
-  Tets tets;                     // #T x 4, every tet of positive reference volume
-  Points tet_normal;             // #T x 3
-  Eigen::VectorXd growth_mask;   // #T
+  Points x, X, v;               // #V x 3
+  Eigen::VectorXd y;            // #V distance to surface (reference)
+  Points contact_anchor;        // #V x 3, or 0 rows when no list was built yet
+  Points velocity_mask;         // #V x 3 in [0, 1], or 0 rows: no constraint
+  Tets tets;                    // #T x 4, every tet of positive reference volume
+  Points tet_normal;            // #T x 3
+  Eigen::VectorXd growth_mask;  // #T
 
   double t = 0.0, ga = kGaMin;
   long long step = 0;

@@ -211,3 +211,60 @@ TEST(Simulation, ContactStopsTwoBodiesFromInterpenetrating) {
   EXPECT_LT(out.v.topRows(na).col(0).mean(), 0.0);
   EXPECT_GT(out.v.bottomRows(na).col(0).mean(), 0.0);
 }
+
+TEST(Simulation, VelocityMaskFixesComponents) {
+  // Bottom layer: rollers (z fixed); one corner node fixed in all three
+  // components. A nonzero initial velocity there is cancelled at once.
+  State s = box(12, 0.05, 7, 0.02);
+  s.params.alpha = 20.0;
+  const double zmin = s.X.col(2).minCoeff();
+  s.velocity_mask = Points::Ones(s.x.rows(), 3);
+  int fixed_all = -1, rollers = 0;
+  for (Eigen::Index i = 0; i < s.x.rows(); ++i)
+    if (s.X(i, 2) < zmin + 1e-9) {
+      s.velocity_mask(i, 2) = 0.0;
+      s.v(i, 2) = 0.3;
+      ++rollers;
+      if (fixed_all < 0) {
+        fixed_all = static_cast<int>(i);
+        s.velocity_mask.row(i).setZero();
+        s.v.row(i) << 0.1, -0.2, 0.3;
+      }
+    }
+  ASSERT_EQ(rollers, 13 * 13);
+  // Round trip through the file container keeps the mask.
+  const State r = state_from_mesh(state_to_mesh(s));
+  ASSERT_TRUE(same_bytes(r.velocity_mask, s.velocity_mask));
+  State out1 = r, out2 = r;
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  {
+    Simulation sim(r, 0);
+    for (int i = 0; i < 30; ++i) sim.advance();
+    sim.store(out1);
+  }
+  omp_set_num_threads(2);
+  {
+    Simulation sim(r, 0);
+    for (int i = 0; i < 30; ++i) sim.advance();
+    sim.store(out2);
+  }
+  omp_set_num_threads(saved);
+  EXPECT_TRUE(same_bytes(out1.x, out2.x));
+  EXPECT_TRUE(same_bytes(out1.v, out2.v));
+  double moved_xy = 0.0;
+  for (Eigen::Index i = 0; i < s.x.rows(); ++i) {
+    if (s.velocity_mask(i, 2) != 0.0) continue;
+    EXPECT_EQ(out1.x(i, 2), s.x(i, 2)) << "node " << i;
+    EXPECT_EQ(out1.v(i, 2), 0.0) << "node " << i;
+    if (i != fixed_all) moved_xy = std::max(moved_xy, std::fabs(out1.x(i, 0) - s.x(i, 0)));
+  }
+  EXPECT_GT(moved_xy, 0.0) << "rollers should slide in x/y";
+  EXPECT_TRUE(out1.x.row(fixed_all) == s.x.row(fixed_all));
+  // Unmasked nodes do move in z.
+  EXPECT_GT((out1.x.col(2) - s.x.col(2)).cwiseAbs().maxCoeff(), 0.0);
+  // Out-of-range values are rejected.
+  Mesh m = state_to_mesh(s);
+  m.point_data["velocity_mask"].values[5] = 1.5;
+  EXPECT_THROW(state_from_mesh(m), Error);
+}
