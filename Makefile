@@ -10,6 +10,7 @@ CXX      ?= g++
 OPT      ?= -O3 -march=native -DNDEBUG
 CXXFLAGS ?= $(OPT)
 BUILD    ?= build
+JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 VERSION  := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
 
 override CXXFLAGS += -std=c++20 -Wall -Wextra -fopenmp -MMD -MP
@@ -59,22 +60,22 @@ deps:
 # Packages first (a fresh machine has none of them), then build, then run.
 test:
 	@scripts/deps.sh
-	@$(MAKE) --no-print-directory tests-build
+	@$(MAKE) --no-print-directory -j$(JOBS) tests-build
 	@BUILD=$(BUILD) tests/run.sh
 
 bench:
 	@scripts/deps.sh
-	@$(MAKE) --no-print-directory $(BINS) $(BENCHES)
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BINS) $(BENCHES)
 	@BUILD=$(BUILD) tests/bench/run.sh
 
 demo:
 	@scripts/deps.sh
-	@$(MAKE) --no-print-directory tools
+	@$(MAKE) --no-print-directory -j$(JOBS) tools
 	@$(MAKE) --no-print-directory -f pipelines/demo.mk BIN=$(abspath $(BUILD)/bin)
 
 paper:
 	@scripts/deps.sh
-	@$(MAKE) --no-print-directory tools
+	@$(MAKE) --no-print-directory -j$(JOBS) tools
 	@$(MAKE) --no-print-directory -f pipelines/paper.mk BIN=$(abspath $(BUILD)/bin)
 
 format:
