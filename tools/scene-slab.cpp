@@ -1,0 +1,73 @@
+// scene-slab: writes the state of a slab with a growing film on top, for the
+// validation of the growth model against thin-film wrinkling and creasing
+// (lib/slab_scene.hpp, results/validation/README.md).
+#include <cmath>
+#include <string>
+
+#include "cli.hpp"
+#include "error.hpp"
+#include "slab_scene.hpp"
+#include "state.hpp"
+
+namespace foldkit::cli {
+
+namespace {
+struct Options {
+  std::string output;
+  SlabSceneParams p;
+  std::string normal = "z";
+  double film = 0;  // only for the message
+} opt;
+}  // namespace
+
+ToolSpec spec() {
+  return {"scene-slab", "state of a slab with a growing top film (validation scene)",
+          "Writes a grow state .vtu: a box of nx x ny x nz cubic cells of edge a (model "
+          "units), each split into 6 positive tets; x is the wrinkling direction, y the "
+          "plane-strain direction, z up. distance_to_surface is the depth below the top face, "
+          "so grow's --thickness-mm (59 mm per model unit; use --thickening-mm 0) sets the "
+          "growing film's thickness H. velocity_mask fixes the bottom, makes the x-ends "
+          "rollers and holds every node in y (plane strain). The top surface carries a "
+          "deterministic pseudo-random imperfection (uniform in [-amplitude, amplitude] per "
+          "column, same for all y) so the instability can pick its wavelength. "
+          "--growth-normal sets tet_normal (grow does not grow along it): z grows the film in "
+          "x and y (biaxial, as the brain's cortex), y grows it in x and z (uniaxial "
+          "plane-strain compression under the constraints, the loading of the analytic "
+          "results)."};
+}
+
+void usage(CLI::App& app) {
+  app.add_option("-o,--output", opt.output, "output state .vtu ('-' = stdout)")->required();
+  app.add_option("--nx", opt.p.nx, "cells along x (wrinkling direction)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--ny", opt.p.ny, "cells along y (plane-strain direction)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--nz", opt.p.nz, "cells along z (height)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--spacing", opt.p.spacing, "cell edge a, model units (stored as mesh_spacing)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--amplitude", opt.p.amplitude,
+                 "top-surface imperfection amplitude, model units, < spacing/4")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--seed", opt.p.seed, "imperfection seed")->capture_default_str();
+  app.add_option("--growth-normal", opt.normal, "tet_normal axis: z (default) or y")
+      ->check(CLI::IsMember({"x", "y", "z"}))
+      ->capture_default_str();
+}
+
+void run() {
+  check_output(opt.output);
+  opt.p.growth_normal_axis = opt.normal == "x" ? 0 : opt.normal == "y" ? 1 : 2;
+  const State s = slab_scene(opt.p);
+  write_state(s, opt.output);
+  info("slab " + std::to_string(s.X.rows()) + " nodes, " + std::to_string(s.tets.rows()) +
+       " tets, Lx = " + std::to_string(opt.p.nx * opt.p.spacing) +
+       ", Lz = " + std::to_string(opt.p.nz * opt.p.spacing) + " model units");
+}
+
+}  // namespace foldkit::cli
