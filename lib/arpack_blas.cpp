@@ -8,6 +8,10 @@
 // deterministic: the kernels are single-threaded, and eigen_solve.cpp gives
 // every ARPACK work array the same 64-byte alignment in every process, so the
 // vectorised summation order never changes between runs.
+// GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512 kernels;
+// the pragma must precede every Eigen include to take effect.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include <Eigen/Core>
 #include <cstddef>
 

@@ -1,8 +1,8 @@
-#include "eigen_solve.hpp"
-
-// GCC 12 reports a false -Wmaybe-uninitialized inside Eigen's AVX-512 GEMM
-// packing kernels (instantiated by the dense products below).
+// GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512 kernels;
+// the pragma must precede every Eigen include to take effect.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+#include "eigen_solve.hpp"
 
 #include <sys/mman.h>
 #include <sys/wait.h>
@@ -43,6 +43,14 @@ int arpack_blas_kernels();  // arpack_blas.cpp: vectorised dgemv_/dger_ for ARPA
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Eigen's dense products stay single-threaded while solving: a fixed
+// summation order whatever --threads is, and no OpenMP in forked children.
+struct EigenThreads {
+  int saved = Eigen::nbThreads();
+  EigenThreads() { Eigen::setNbThreads(1); }
+  ~EigenThreads() { Eigen::setNbThreads(saved); }
+};
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -262,29 +270,23 @@ void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& B, int maxit,
   const int n = static_cast<int>(B.rows());
   const int nr = static_cast<int>(runs.size());
   // Shared block: statuses, a run dispenser, then values and vectors per run.
-  std::size_t bytes = sizeof(RunStatus) * nr + 64;
+  auto round64 = [](std::size_t b) { return (b + 63) / 64 * 64; };
+  std::size_t bytes = round64(sizeof(RunStatus) * nr + 64);
   std::vector<std::size_t> offset(nr);
   for (int k = 0; k < nr; ++k) {
     offset[k] = bytes;
-    bytes += sizeof(double) * static_cast<std::size_t>(runs[k].nev) * (std::size_t(n) + 1);
+    bytes += round64(sizeof(double) * static_cast<std::size_t>(runs[k].nev) * (std::size_t(n) + 1));
   }
   const bool fork_workers = workers > 1 && nr > 1;
-  // Dense products inside a run stay single-threaded (fixed summation order;
-  // no OpenMP in forked children).
-  struct EigenThreads {
-    int saved = Eigen::nbThreads();
-    EigenThreads() { Eigen::setNbThreads(1); }
-    ~EigenThreads() { Eigen::setNbThreads(saved); }
-  } eigen_threads;
   void* mem = nullptr;
-  std::vector<char> local;
+  std::unique_ptr<AlignedBuffer> local;
   if (fork_workers) {
     mem = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
     if (mem == MAP_FAILED)
       throw Error("eigen-solve: cannot map " + std::to_string(bytes) + " bytes");
   } else {
-    local.resize(bytes);
-    mem = local.data();
+    local = std::make_unique<AlignedBuffer>(bytes / sizeof(double) + 1);
+    mem = local->p;
   }
   char* base = static_cast<char*>(mem);
   auto* status = reinterpret_cast<RunStatus*>(base);
@@ -452,11 +454,15 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
     throw Error("eigen-solve: number of eigenpairs N = " + std::to_string(N) +
                 " must be between 1 and the vertex count minus one (" + std::to_string(n - 1) +
                 ")");
+  EigenThreads eigen_threads;
   static const int kernels = arpack_blas_kernels();
   (void)kernels;
   const int maxit = std::max(1, opt.max_iterations);
   const double tol = opt.tolerance;
-  const double area = B.sum();
+  // Plain loop: Eigen's vectorised sum() depends on the alignment of B's
+  // value array, which varies with the heap, and the shifts depend on area.
+  double area = 0;
+  for (Eigen::Index i = 0; i < B.nonZeros(); ++i) area += B.valuePtr()[i];
   if (!(area > 0) || !std::isfinite(area))
     throw Error("eigen-solve: mass matrix sums to " + num(area));
   CountTable table;
@@ -500,14 +506,14 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
         if (fresh[k]) table.add(factors[k].sigma, factors[k].below);
       std::fill(fresh.begin(), fresh.end(), 0);
       for (int k = 0; k < K; ++k)
-        if (std::abs(factors[k].below - target[k]) > 0.15 * spacing) {
+        if (std::abs(factors[k].below - target[k]) > 0.25 * spacing) {
           ok = false;
           fresh[k] = 1;
           sigma[k] = table.lambda(target[k]);
         }
       if (opt.progress)
         opt.progress(0, 1, "factorised " + std::to_string(table.pts.size() - 1) + " shifts");
-      if (ok || iter == 4) break;
+      if (ok || iter == 3) break;
     }
     fact_s += seconds_since(t_fact);
     std::sort(factors.begin(), factors.end(),
@@ -574,7 +580,8 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
       if (first[0] != 0) grow[0] = 1;
       if (last[nk - 1] < N - 1) grow[nk - 1] = 1;
       for (int k = 0; k + 1 < nk; ++k)
-        if (first[k + 1] > last[k] - 1) grow[k] = grow[k + 1] = 1;  // need an overlap
+        if (first[k + 1] > std::min(last[k], last[k + 1]) - 1)
+          grow[k] = grow[k + 1] = 1;  // need an overlap of two
       for (int k = 0; k < nk; ++k)
         if (grow[k]) {
           again = true;
@@ -596,16 +603,21 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
       const double vscale = lambda_unit;
       for (int k = 0; k + 1 < nk; ++k) {
         const RunSpec &a = runs[k], &b = runs[k + 1];
-        int lo = std::max(first[k + 1], cut[k] + 1), hi = std::min(last[k], N - 1);
+        const int shared_last = std::min(last[k], last[k + 1]);
+        int lo = std::max({first[k + 1], first[k] + 1, cut[k] + 1});
+        int hi = std::min(shared_last, N - 1);
         // agreement of shared eigenvalues
-        for (int i = first[k + 1]; i <= last[k]; ++i) {
+        for (int i = std::max(first[k], first[k + 1]); i <= shared_last; ++i) {
           double va = a.values[i - first[k]], vb = b.values[i - first[k + 1]];
           if (std::abs(va - vb) > 1e-7 * std::max(std::abs(va), vscale))
             throw Error("eigen-solve: slices at sigma = " + num(a.factor->sigma) + " and " +
                         num(b.factor->sigma) + " disagree on eigenvalue " + std::to_string(i) +
                         " (" + num(va) + " vs " + num(vb) + "): an eigenpair was missed");
         }
-        int best = std::clamp(lo, 0, N);
+        if (lo > hi)
+          throw Error("eigen-solve: spectrum slices at sigma = " + num(a.factor->sigma) + " and " +
+                      num(b.factor->sigma) + " leave no place to cut between them");
+        int best = lo;
         double gap = -1;
         for (int i = lo; i <= hi; ++i) {
           // candidate: run k owns < i, run k+1 owns >= i

@@ -1,3 +1,7 @@
+// GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512 kernels;
+// the pragma must precede every Eigen include to take effect.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include "mean_curvature.hpp"
 
 #include <Eigen/Dense>

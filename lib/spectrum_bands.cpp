@@ -1,7 +1,8 @@
-#include "spectrum_bands.hpp"
-
-// GCC 12 false positive inside Eigen's AVX-512 GEMM packing.
+// GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512 kernels;
+// the pragma must precede every Eigen include to take effect.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+#include "spectrum_bands.hpp"
 
 #include <cmath>
 #include <numeric>

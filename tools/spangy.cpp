@@ -93,6 +93,8 @@ void usage(CLI::App& app) {
 }
 
 void run() {
+  // Dense products single-threaded: the same bytes for any --threads.
+  Eigen::setNbThreads(1);
   check_output(opt.output);
   if (!opt.vertex_out.empty()) check_output(opt.vertex_out);
   if (!opt.eigen_out.empty()) check_output(opt.eigen_out);
@@ -135,7 +137,7 @@ void run() {
   t = Clock::now();
   SparseMatrixd L, B;
   laplace_beltrami(m.points, F, L, B);
-  const double area = B.sum();
+  const double area = surface_area(m.points, F);
   const double t_asm = since(t);
 
   // Eigenpairs.
