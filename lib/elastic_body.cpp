@@ -1,5 +1,8 @@
 #include "elastic_body.hpp"
 
+#include <bit>
+#include <cstdint>
+
 #include "error.hpp"
 #include "growth_model.hpp"
 
@@ -10,36 +13,102 @@ ElasticBody::ElasticBody(const Points& X, const Tets& tets, const Points& normal
                          const ModelParams& params, bool isotropic_growth)
     : nv_(X.rows()),
       nt_(tets.rows()),
+      ntp_((tets.rows() + kLanes - 1) / kLanes * kLanes),
       tets_(tets),
-      ref_(tet_reference(X, tets, normal, y, mask)),
       inc_(incidence(tets, X.rows())),
       p_(params),
       iso_(isotropic_growth) {
-  vv_.resize(2 * nt_);
-  gm_.resize(nt_);
-  q_.resize(nt_);
-  energy_.resize(nt_);
+  const TetReference ref = tet_reference(X, tets, normal, y, mask);
+  nodes_.resize(4 * ntp_);
+  vref_.resize(ntp_);
+  ybar_.resize(ntp_);
+  gr_.resize(ntp_);
+  refb_.resize(15 * ntp_);
+  for (Eigen::Index ep = 0; ep < ntp_; ++ep) {
+    const Eigen::Index e = ep < nt_ ? ep : nt_ - 1;  // padding: copies of the last tet
+    for (int k = 0; k < 4; ++k) nodes_[4 * ep + k] = tets(e, k);
+    vref_[ep] = ref.volume[e];
+    ybar_[ep] = ref.ybar[e];
+    gr_[ep] = ref.mask[e];
+    double* b = &refb_[15 * (ep / kLanes) * kLanes] + ep % kLanes;
+    for (int r = 0; r < 9; ++r) b[r * kLanes] = ref.ahat_inv[9 * e + r];
+    for (int r = 0; r < 3; ++r) b[(9 + r) * kLanes] = ref.w[3 * e + r];
+    for (int r = 0; r < 3; ++r) b[(12 + r) * kLanes] = ref.n[3 * e + r];
+  }
+  vv_.resize(2 * ntp_);
+  gm_.resize(ntp_);
+  q_.resize(ntp_);
+  energy_.resize(ntp_);
   jn_.resize(nv_);
   vn0_.resize(nv_);
   pn_.resize(nv_);
-  slots_.resize(12 * nt_);
+  slots_.resize(12 * ntp_);
 }
 
 namespace {
 constexpr int kParallelMinTets = 4096;
-inline Eigen::Vector3d row(const double* x, int i) {
-  return Eigen::Vector3d(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+
+// exp(z) for z in [-746, 40] to a few ulp, branch-free so that it
+// vectorises across tets: z = k ln2 + r, |r| <= ln2 / 2, exp(r) by its
+// degree-13 Taylor polynomial (truncation below 1e-17), times 2^k built in
+// the exponent bits.
+inline double exp_small(double z) {
+  constexpr double log2e = 1.4426950408889634, ln2_hi = 6.93147180369123816490e-01,
+                   ln2_lo = 1.90821492927058770002e-10, shifter = 6755399441055744.0;  // 1.5 2^52
+  z = z < -700.0 ? -700.0 : z;
+  const double kd = z * log2e + shifter;
+  const double k = kd - shifter;
+  const double r = (z - k * ln2_hi) - k * ln2_lo;
+  double p = 1.0 / 6227020800.0;
+  p = p * r + 1.0 / 479001600.0;
+  p = p * r + 1.0 / 39916800.0;
+  p = p * r + 1.0 / 3628800.0;
+  p = p * r + 1.0 / 362880.0;
+  p = p * r + 1.0 / 40320.0;
+  p = p * r + 1.0 / 5040.0;
+  p = p * r + 1.0 / 720.0;
+  p = p * r + 1.0 / 120.0;
+  p = p * r + 1.0 / 24.0;
+  p = p * r + 1.0 / 6.0;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  p = p * r + 1.0;
+  // The low bits of kd hold k (two's complement); 2^k = (k + 1023) << 52.
+  const std::uint64_t kb = std::bit_cast<std::uint64_t>(kd);
+  const double two_k = std::bit_cast<double>((kb + 1023) << 52);
+  return p * two_k;
+}
+
+// gm of growth_model.hpp with exp_small (same cut-off beyond z = 40).
+inline double grey_matter_fast(double ybar, double H_inv, double gr) {
+  const double z = 10.0 * (ybar * H_inv - 1.0);
+  const double gm = gr / (1.0 + exp_small(z > 40.0 ? 40.0 : z));
+  return z > 40.0 ? 0.0 : gm;
+}
+
+// inverse_cbrt (tet_mechanics.hpp) with the first guess's i / 3 done in
+// double arithmetic, which vectorises; the guess is as good.
+inline double inverse_cbrt_v(double J) {
+  const std::int64_t i = std::bit_cast<std::int64_t>(J);
+  const std::int64_t i3 = static_cast<std::int64_t>(static_cast<double>(i) * (1.0 / 3.0));
+  double y = std::bit_cast<double>(static_cast<std::int64_t>(0x553ef0ff289dd796LL) - i3);
+  constexpr double third = 1.0 / 3.0;
+  for (int k = 0; k < 4; ++k) y = y * (4.0 - J * y * y * y) * third;
+  return y;
 }
 }  // namespace
 
 long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
   if (x.rows() != nv_) throw Error("ElasticBody::forces: position count mismatch");
   const double H = cortical_thickness(p_, t), amp = growth_amplitude(p_, t);
+  const double H_inv = 1.0 / H;
   const double K = p_.bulk, mug = p_.mu_grey, muw = p_.mu_white;
   const double* xp = x.data();
-  const int* tp = tets_.data();
+  const int* tp = nodes_.data();
   const int nt = static_cast<int>(nt_), nv = static_cast<int>(nv_);
+  const int nb = static_cast<int>(ntp_ / kLanes);
   const bool want_e = energy != nullptr;
+  const bool iso = iso_;
   long inverted = 0;
   // Threads only pay off on real meshes; tiny test meshes run serially.
   const bool par = nt >= kParallelMinTets;
@@ -47,6 +116,17 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
   const int* off = inc_.offset.data();
   const int* sl = inc_.slots.data();
   double* out = slots_.data();
+  double* vv = vv_.data();
+  double* gmv = gm_.data();
+  double* qv = q_.data();
+  double* ev = energy_.data();
+  double* jn = jn_.data();
+  double* vn0 = vn0_.data();
+  double* pn = pn_.data();
+  const double* vref = vref_.data();
+  const double* ybar = ybar_.data();
+  const double* gr = gr_.data();
+  const double* refb = refb_.data();
   f.resize(nv_, 3);
   double* fp = f.data();
   // One parallel region; the implicit barrier after each loop orders the
@@ -55,18 +135,30 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
   {
     // Pass 1 (tets): current and grown reference volumes, gm.
 #pragma omp for schedule(static) reduction(+ : inverted)
-    for (int e = 0; e < nt; ++e) {
-      const int* nd = tp + 4 * e;
-      const Eigen::Vector3d x0 = row(xp, nd[0]);
-      const Eigen::Vector3d a0 = row(xp, nd[1]) - x0, a1 = row(xp, nd[2]) - x0,
-                            a2 = row(xp, nd[3]) - x0;
-      const double det = a0.dot(a1.cross(a2));
-      vv_[2 * e] = det / 6.0;
-      const double gm = grey_matter_indicator(ref_.ybar[e], H, ref_.mask[e]);
-      const double g = tangential_growth(amp, gm);
-      vv_[2 * e + 1] = (iso_ ? g * g * g : g * g) * ref_.volume[e];
-      gm_[e] = gm;
-      if (!(det > 0.0)) ++inverted;
+    for (int b = 0; b < nb; ++b) {
+      const int e0 = b * kLanes;
+      long inv = 0;
+#pragma omp simd reduction(+ : inv)
+      for (int l = 0; l < kLanes; ++l) {
+        const int e = e0 + l;
+        const int* nd = tp + 4 * e;
+        const double* p0 = xp + 3 * nd[0];
+        const double* p1 = xp + 3 * nd[1];
+        const double* p2 = xp + 3 * nd[2];
+        const double* p3 = xp + 3 * nd[3];
+        const double a00 = p1[0] - p0[0], a01 = p1[1] - p0[1], a02 = p1[2] - p0[2];
+        const double a10 = p2[0] - p0[0], a11 = p2[1] - p0[1], a12 = p2[2] - p0[2];
+        const double a20 = p3[0] - p0[0], a21 = p3[1] - p0[1], a22 = p3[2] - p0[2];
+        const double det = a00 * (a11 * a22 - a12 * a21) + a01 * (a12 * a20 - a10 * a22) +
+                           a02 * (a10 * a21 - a11 * a20);
+        vv[2 * e] = det * (1.0 / 6.0);
+        const double gm = grey_matter_fast(ybar[e], H_inv, gr[e]);
+        const double g = tangential_growth(amp, gm);
+        vv[2 * e + 1] = (iso ? g * g * g : g * g) * vref[e];
+        gmv[e] = gm;
+        inv += (!(det > 0.0) && e < nt) ? 1 : 0;
+      }
+      inverted += inv;
     }
 
     // Pass 2 (nodes): nodal volume ratios and grown reference volumes.
@@ -75,70 +167,189 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
       double s = 0.0, s0 = 0.0;
       for (int k = off[i]; k < off[i + 1]; ++k) {
         const int e = sl[k] >> 2;
-        s += vv_[2 * e];
-        s0 += vv_[2 * e + 1];
+        s += vv[2 * e];
+        s0 += vv[2 * e + 1];
       }
-      vn0_[i] = 0.25 * s0;
-      jn_[i] = s / s0;
+      vn0[i] = 0.25 * s0;
+      jn[i] = s / s0;
     }
 
     // Pass 3 (tets): volumetric factor q_e = V0 K (Jv - 1) / 4.
 #pragma omp for schedule(static)
     for (int e = 0; e < nt; ++e) {
       const int* nd = tp + 4 * e;
-      const double jv = 0.25 * (jn_[nd[0]] + jn_[nd[1]] + jn_[nd[2]] + jn_[nd[3]]);
-      q_[e] = 0.25 * vv_[2 * e + 1] * K * (jv - 1.0);
-      if (want_e) energy_[e] = 0.5 * vv_[2 * e + 1] * K * (jv - 1.0) * (jv - 1.0);
+      const double jv = 0.25 * (jn[nd[0]] + jn[nd[1]] + jn[nd[2]] + jn[nd[3]]);
+      qv[e] = 0.25 * vv[2 * e + 1] * K * (jv - 1.0);
+      if (want_e) ev[e] = 0.5 * vv[2 * e + 1] * K * (jv - 1.0) * (jv - 1.0);
     }
 
     // Pass 4 (nodes): nodal pressure p_n = sum q_e / Vn0.
 #pragma omp for schedule(static)
     for (int i = 0; i < nv; ++i) {
       double s = 0.0;
-      for (int k = off[i]; k < off[i + 1]; ++k) s += q_[sl[k] >> 2];
-      pn_[i] = s / vn0_[i];
+      for (int k = off[i]; k < off[i + 1]; ++k) s += qv[sl[k] >> 2];
+      pn[i] = s / vn0[i];
     }
 
-    // Pass 5 (tets): dE/dA = V0 P M^T + pbar cof(A) / 6, M = (G Ahat)^-1.
+    // Pass 5 (tets): dE/dA = V0 P M^T + pbar cof(A) / 6, M = (G Ahat)^-1,
+    // kLanes tets at a time with the regular closed form; tets that fail
+    // its cheap regularity bound are redone one by one afterwards.
 #pragma omp for schedule(static)
-    for (int e = 0; e < nt; ++e) {
-      const int* nd = tp + 4 * e;
-      const double pbar = 0.25 * (pn_[nd[0]] + pn_[nd[1]] + pn_[nd[2]] + pn_[nd[3]]);
-      const Eigen::Vector3d x0 = row(xp, nd[0]);
-      Eigen::Matrix3d A;
-      A.col(0) = row(xp, nd[1]) - x0;
-      A.col(1) = row(xp, nd[2]) - x0;
-      A.col(2) = row(xp, nd[3]) - x0;
-      const double gm = gm_[e];
-      const double g = tangential_growth(amp, gm), ig = 1.0 / g;
-      const double mu = muw * (1.0 - gm) + mug * gm;
-      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Ai(
-          &ref_.ahat_inv[9 * e]);
-      Eigen::Matrix3d M;
-      if (iso_) {
-        M = ig * Ai;
-      } else {
-        const Eigen::Map<const Eigen::Vector3d> w(&ref_.w[3 * e]), n(&ref_.n[3 * e]);
+    for (int b = 0; b < nb; ++b) {
+      const int e0 = b * kLanes;
+      const double* rb = refb + 15 * e0;
+      unsigned irregular = 0;
+      double wdev[kLanes];  // V0 W_dev
+#pragma omp simd reduction(| : irregular)
+      for (int l = 0; l < kLanes; ++l) {
+        const int e = e0 + l;
+        const int* nd = tp + 4 * e;
+        const double* p0 = xp + 3 * nd[0];
+        const double* p1 = xp + 3 * nd[1];
+        const double* p2 = xp + 3 * nd[2];
+        const double* p3 = xp + 3 * nd[3];
+        const double pbar = 0.25 * (pn[nd[0]] + pn[nd[1]] + pn[nd[2]] + pn[nd[3]]);
+        // a_rc = A(r, c): row r = coordinate, column c = edge.
+        const double a00 = p1[0] - p0[0];
+        const double a10 = p1[1] - p0[1];
+        const double a20 = p1[2] - p0[2];
+        const double a01 = p2[0] - p0[0];
+        const double a11 = p2[1] - p0[1];
+        const double a21 = p2[2] - p0[2];
+        const double a02 = p3[0] - p0[0];
+        const double a12 = p3[1] - p0[1];
+        const double a22 = p3[2] - p0[2];
+        const double gm = gmv[e];
+        const double g = tangential_growth(amp, gm), ig = 1.0 / g;
+        const double mu = muw * (1.0 - gm) + mug * gm;
+        const double V0 = vv[2 * e + 1];
         // (G Ahat)^-1 = Ahat^-1 G^-1, G^-1 = I/g + (1 - 1/g) n n^T.
-        M = ig * Ai + ((1.0 - ig) * w) * n.transpose();
+        const double c1 = iso ? 0.0 : 1.0 - ig;
+        const double cw0 = c1 * rb[9 * kLanes + l];
+        const double cw1 = c1 * rb[10 * kLanes + l];
+        const double cw2 = c1 * rb[11 * kLanes + l];
+        const double n0 = rb[12 * kLanes + l];
+        const double n1 = rb[13 * kLanes + l];
+        const double n2 = rb[14 * kLanes + l];
+        const double m00 = ig * rb[0 * kLanes + l] + cw0 * n0;
+        const double m01 = ig * rb[1 * kLanes + l] + cw0 * n1;
+        const double m02 = ig * rb[2 * kLanes + l] + cw0 * n2;
+        const double m10 = ig * rb[3 * kLanes + l] + cw1 * n0;
+        const double m11 = ig * rb[4 * kLanes + l] + cw1 * n1;
+        const double m12 = ig * rb[5 * kLanes + l] + cw1 * n2;
+        const double m20 = ig * rb[6 * kLanes + l] + cw2 * n0;
+        const double m21 = ig * rb[7 * kLanes + l] + cw2 * n1;
+        const double m22 = ig * rb[8 * kLanes + l] + cw2 * n2;
+        const double f00 = a00 * m00 + a01 * m10 + a02 * m20;
+        const double f01 = a00 * m01 + a01 * m11 + a02 * m21;
+        const double f02 = a00 * m02 + a01 * m12 + a02 * m22;
+        const double f10 = a10 * m00 + a11 * m10 + a12 * m20;
+        const double f11 = a10 * m01 + a11 * m11 + a12 * m21;
+        const double f12 = a10 * m02 + a11 * m12 + a12 * m22;
+        const double f20 = a20 * m00 + a21 * m10 + a22 * m20;
+        const double f21 = a20 * m01 + a21 * m11 + a22 * m21;
+        const double f22 = a20 * m02 + a21 * m12 + a22 * m22;
+        // cof(F) = dJ/dF: columns f1 x f2, f2 x f0, f0 x f1.
+        const double C00 = f11 * f22 - f21 * f12;
+        const double C10 = f21 * f02 - f01 * f22;
+        const double C20 = f01 * f12 - f11 * f02;
+        const double C01 = f12 * f20 - f22 * f10;
+        const double C11 = f22 * f00 - f02 * f20;
+        const double C21 = f02 * f10 - f12 * f00;
+        const double C02 = f10 * f21 - f20 * f11;
+        const double C12 = f20 * f01 - f00 * f21;
+        const double C22 = f00 * f11 - f10 * f01;
+        const double J = f00 * C00 + f10 * C10 + f20 * C20;
+        const double I1 = f00 * f00 + f01 * f01 + f02 * f02 + f10 * f10 + f11 * f11 + f12 * f12 +
+                          f20 * f20 + f21 * f21 + f22 * f22;
+        const bool regular = J > 0.0 && 400.0 * J * J >= I1 * I1;
+        irregular |= regular ? 0u : (1u << l);
+        const double Js = regular ? J : 1.0;
+        const double jm13 = inverse_cbrt_v(Js);
+        const double jm23 = jm13 * jm13;
+        const double s1 = mu * jm23, s2 = s1 * I1 / (3.0 * Js);
+        const double P00 = s1 * f00 - s2 * C00;
+        const double P01 = s1 * f01 - s2 * C01;
+        const double P02 = s1 * f02 - s2 * C02;
+        const double P10 = s1 * f10 - s2 * C10;
+        const double P11 = s1 * f11 - s2 * C11;
+        const double P12 = s1 * f12 - s2 * C12;
+        const double P20 = s1 * f20 - s2 * C20;
+        const double P21 = s1 * f21 - s2 * C21;
+        const double P22 = s1 * f22 - s2 * C22;
+        // cof(A) = d det(A) / dA.
+        const double B00 = a11 * a22 - a21 * a12;
+        const double B10 = a21 * a02 - a01 * a22;
+        const double B20 = a01 * a12 - a11 * a02;
+        const double B01 = a12 * a20 - a22 * a10;
+        const double B11 = a22 * a00 - a02 * a20;
+        const double B21 = a02 * a10 - a12 * a00;
+        const double B02 = a10 * a21 - a20 * a11;
+        const double B12 = a20 * a01 - a00 * a21;
+        const double B22 = a00 * a11 - a10 * a01;
+        const double ps = pbar * (1.0 / 6.0);
+        const double D00 = V0 * (P00 * m00 + P01 * m01 + P02 * m02) + ps * B00;
+        const double D01 = V0 * (P00 * m10 + P01 * m11 + P02 * m12) + ps * B01;
+        const double D02 = V0 * (P00 * m20 + P01 * m21 + P02 * m22) + ps * B02;
+        const double D10 = V0 * (P10 * m00 + P11 * m01 + P12 * m02) + ps * B10;
+        const double D11 = V0 * (P10 * m10 + P11 * m11 + P12 * m12) + ps * B11;
+        const double D12 = V0 * (P10 * m20 + P11 * m21 + P12 * m22) + ps * B12;
+        const double D20 = V0 * (P20 * m00 + P21 * m01 + P22 * m02) + ps * B20;
+        const double D21 = V0 * (P20 * m10 + P21 * m11 + P22 * m12) + ps * B21;
+        const double D22 = V0 * (P20 * m20 + P21 * m21 + P22 * m22) + ps * B22;
+        double* o = out + 12 * e;
+        o[0] = D00 + D01 + D02;
+        o[3] = -D00;
+        o[6] = -D01;
+        o[9] = -D02;
+        o[1] = D10 + D11 + D12;
+        o[4] = -D10;
+        o[7] = -D11;
+        o[10] = -D12;
+        o[2] = D20 + D21 + D22;
+        o[5] = -D20;
+        o[8] = -D21;
+        o[11] = -D22;
+        wdev[l] = V0 * (0.5 * mu * (I1 * jm23 - 3.0));
       }
-      const Eigen::Matrix3d F = A * M;
-      Eigen::Matrix3d P;
-      const double W = deviatoric_energy_stress(F, mu, P);
-      Eigen::Matrix3d cofA;
-      cofA.col(0) = A.col(1).cross(A.col(2));
-      cofA.col(1) = A.col(2).cross(A.col(0));
-      cofA.col(2) = A.col(0).cross(A.col(1));
-      const Eigen::Matrix3d D = vv_[2 * e + 1] * (P * M.transpose()) + (pbar / 6.0) * cofA;
-      double* o = out + 12 * e;
-      const Eigen::Vector3d s = D.col(0) + D.col(1) + D.col(2);
-      for (int c = 0; c < 3; ++c) {
-        o[c] = s[c];
-        o[3 + c] = -D(c, 0);
-        o[6 + c] = -D(c, 1);
-        o[9 + c] = -D(c, 2);
+      if (irregular) {
+        for (int l = 0; l < kLanes; ++l) {
+          const int e = e0 + l;
+          if (!(irregular >> l & 1u) || e >= nt) continue;
+          const int* nd = tp + 4 * e;
+          const Eigen::Vector3d x0(xp[3 * nd[0]], xp[3 * nd[0] + 1], xp[3 * nd[0] + 2]);
+          Eigen::Matrix3d A, M;
+          for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) A(r, c) = xp[3 * nd[c + 1] + r] - x0[r];
+          const double gm = gmv[e];
+          const double ig = 1.0 / tangential_growth(amp, gm);
+          const double mu = muw * (1.0 - gm) + mug * gm;
+          const double c1 = iso ? 0.0 : 1.0 - ig;
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+              M(r, c) = ig * rb[(3 * r + c) * kLanes + l] +
+                        c1 * rb[(9 + r) * kLanes + l] * rb[(12 + c) * kLanes + l];
+          const Eigen::Matrix3d F = A * M;
+          Eigen::Matrix3d P;
+          const double W = deviatoric_energy_stress(F, mu, P);
+          const double pbar = 0.25 * (pn[nd[0]] + pn[nd[1]] + pn[nd[2]] + pn[nd[3]]);
+          Eigen::Matrix3d cofA;
+          cofA.col(0) = A.col(1).cross(A.col(2));
+          cofA.col(1) = A.col(2).cross(A.col(0));
+          cofA.col(2) = A.col(0).cross(A.col(1));
+          const Eigen::Matrix3d D = vv[2 * e + 1] * (P * M.transpose()) + (pbar / 6.0) * cofA;
+          double* o = out + 12 * e;
+          for (int c = 0; c < 3; ++c) {
+            o[c] = D(c, 0) + D(c, 1) + D(c, 2);
+            o[3 + c] = -D(c, 0);
+            o[6 + c] = -D(c, 1);
+            o[9 + c] = -D(c, 2);
+          }
+          wdev[l] = vv[2 * e + 1] * W;
+        }
       }
-      if (want_e) energy_[e] += vv_[2 * e + 1] * W;
+      if (want_e)
+        for (int l = 0; l < kLanes && e0 + l < nt; ++l) ev[e0 + l] += wdev[l];
     }
 
     // Pass 6 (nodes): gather corner forces.

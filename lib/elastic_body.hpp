@@ -47,12 +47,20 @@ class ElasticBody {
   Eigen::Index num_tets() const { return nt_; }
 
  private:
-  Eigen::Index nv_, nt_;
+  static constexpr int kLanes = 8;
+  Eigen::Index nv_, nt_, ntp_;  // ntp_: nt_ rounded up to whole blocks
   Tets tets_;
-  TetReference ref_;
   Incidence inc_;
   ModelParams p_;
   bool iso_;
+  // Tets are processed in blocks of kLanes (vectorised across tets); the
+  // last block is padded with copies of the last tet, whose results are
+  // never gathered.
+  // per tet (ntp_): the 4 node indices; reference volume, ybar, mask
+  std::vector<int> nodes_;
+  std::vector<double> vref_, ybar_, gr_;
+  // per block: Ahat^-1 (9 rows of kLanes, row-major entries), w (3), n (3)
+  std::vector<double> refb_;
   // per tet: (current volume, grown reference volume) interleaved, since
   // the nodal gather reads both; gm; volumetric factor q; energy
   std::vector<double> vv_, gm_, q_, energy_;
