@@ -19,10 +19,11 @@ SPANGY_OPTS ?= --eigenpairs 1500
 
 # Mesh resolution per thickness: surface spacing a = 1.3 Hi (model units,
 # 1 unit = 59 mm), the ratio of Tallinen's own brain mesh (a = 0.055 for
-# H = 0.042), clamped to [0.025, 0.06] so the thinnest cortex stays within
-# this machine's budget and the thickest keeps a smooth surface. Why:
+# H = 0.042), clamped to [0.0326, 0.06] so the thinnest cortex stays within
+# this machine's budget (0.025 for Hi 0.74 mm meant 287k tets and about 4 s
+# per step here) and the thickest keeps a smooth surface. Why:
 # results/paper/README.md.
-SPACING_0.74 ?= 0.025
+SPACING_0.74 ?= 0.0326
 SPACING_1.48 ?= 0.0326
 SPACING_1.98 ?= 0.0436
 SPACING_2.48 ?= 0.0547
