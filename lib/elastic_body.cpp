@@ -8,6 +8,10 @@
 
 namespace foldkit {
 
+namespace {
+constexpr int kRefRows = 10;  // rows of refb_ per block
+}
+
 ElasticBody::ElasticBody(const Points& X, const Tets& tets, const Points& normal,
                          const Eigen::VectorXd& y, const Eigen::VectorXd& mask,
                          const ModelParams& params, bool isotropic_growth)
@@ -23,17 +27,24 @@ ElasticBody::ElasticBody(const Points& X, const Tets& tets, const Points& normal
   vref_.resize(ntp_);
   ybar_.resize(ntp_);
   gr_.resize(ntp_);
-  refb_.resize(15 * ntp_);
+  refb_.resize(kRefRows * ntp_);
+  fallback_.resize(12 * ntp_);
   for (Eigen::Index ep = 0; ep < ntp_; ++ep) {
     const Eigen::Index e = ep < nt_ ? ep : nt_ - 1;  // padding: copies of the last tet
     for (int k = 0; k < 4; ++k) nodes_[4 * ep + k] = tets(e, k);
     vref_[ep] = ref.volume[e];
     ybar_[ep] = ref.ybar[e];
     gr_[ep] = ref.mask[e];
-    double* b = &refb_[15 * (ep / kLanes) * kLanes] + ep % kLanes;
-    for (int r = 0; r < 9; ++r) b[r * kLanes] = ref.ahat_inv[9 * e + r];
-    for (int r = 0; r < 3; ++r) b[(9 + r) * kLanes] = ref.w[3 * e + r];
-    for (int r = 0; r < 3; ++r) b[(12 + r) * kLanes] = ref.n[3 * e + r];
+    const double* ai = &ref.ahat_inv[9 * e];
+    double* b = &refb_[kRefRows * (ep / kLanes) * kLanes] + ep % kLanes;
+    const int sr[6] = {0, 0, 0, 1, 1, 2}, sc[6] = {0, 1, 2, 1, 2, 2};
+    for (int k = 0; k < 6; ++k)
+      b[k * kLanes] = ai[3 * sr[k]] * ai[3 * sc[k]] + ai[3 * sr[k] + 1] * ai[3 * sc[k] + 1] +
+                      ai[3 * sr[k] + 2] * ai[3 * sc[k] + 2];
+    for (int r = 0; r < 3; ++r) b[(6 + r) * kLanes] = ref.w[3 * e + r];
+    b[9 * kLanes] = 1.0 / (6.0 * ref.volume[e]);
+    for (int k = 0; k < 9; ++k) fallback_[12 * ep + k] = ai[k];
+    for (int k = 0; k < 3; ++k) fallback_[12 * ep + 9 + k] = ref.n[3 * e + k];
   }
   vv_.resize(2 * ntp_);
   gm_.resize(ntp_);
@@ -197,7 +208,7 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
 #pragma omp for schedule(static)
     for (int b = 0; b < nb; ++b) {
       const int e0 = b * kLanes;
-      const double* rb = refb + 15 * e0;
+      const double* rb = refb + kRefRows * e0;
       unsigned irregular = 0;
       double wdev[kLanes];  // V0 W_dev
 #pragma omp simd reduction(| : irregular)
@@ -220,64 +231,31 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
         const double a12 = p3[1] - p0[1];
         const double a22 = p3[2] - p0[2];
         const double gm = gmv[e];
-        const double g = tangential_growth(amp, gm), ig = 1.0 / g;
+        const double g = tangential_growth(amp, gm), ig = 1.0 / g, ig2 = ig * ig;
         const double mu = muw * (1.0 - gm) + mug * gm;
         const double V0 = vv[2 * e + 1];
-        // (G Ahat)^-1 = Ahat^-1 G^-1, G^-1 = I/g + (1 - 1/g) n n^T.
-        const double c1 = iso ? 0.0 : 1.0 - ig;
-        const double cw0 = c1 * rb[9 * kLanes + l];
-        const double cw1 = c1 * rb[10 * kLanes + l];
-        const double cw2 = c1 * rb[11 * kLanes + l];
-        const double n0 = rb[12 * kLanes + l];
-        const double n1 = rb[13 * kLanes + l];
-        const double n2 = rb[14 * kLanes + l];
-        const double m00 = ig * rb[0 * kLanes + l] + cw0 * n0;
-        const double m01 = ig * rb[1 * kLanes + l] + cw0 * n1;
-        const double m02 = ig * rb[2 * kLanes + l] + cw0 * n2;
-        const double m10 = ig * rb[3 * kLanes + l] + cw1 * n0;
-        const double m11 = ig * rb[4 * kLanes + l] + cw1 * n1;
-        const double m12 = ig * rb[5 * kLanes + l] + cw1 * n2;
-        const double m20 = ig * rb[6 * kLanes + l] + cw2 * n0;
-        const double m21 = ig * rb[7 * kLanes + l] + cw2 * n1;
-        const double m22 = ig * rb[8 * kLanes + l] + cw2 * n2;
-        const double f00 = a00 * m00 + a01 * m10 + a02 * m20;
-        const double f01 = a00 * m01 + a01 * m11 + a02 * m21;
-        const double f02 = a00 * m02 + a01 * m12 + a02 * m22;
-        const double f10 = a10 * m00 + a11 * m10 + a12 * m20;
-        const double f11 = a10 * m01 + a11 * m11 + a12 * m21;
-        const double f12 = a10 * m02 + a11 * m12 + a12 * m22;
-        const double f20 = a20 * m00 + a21 * m10 + a22 * m20;
-        const double f21 = a20 * m01 + a21 * m11 + a22 * m21;
-        const double f22 = a20 * m02 + a21 * m12 + a22 * m22;
-        // cof(F) = dJ/dF: columns f1 x f2, f2 x f0, f0 x f1.
-        const double C00 = f11 * f22 - f21 * f12;
-        const double C10 = f21 * f02 - f01 * f22;
-        const double C20 = f01 * f12 - f11 * f02;
-        const double C01 = f12 * f20 - f22 * f10;
-        const double C11 = f22 * f00 - f02 * f20;
-        const double C21 = f02 * f10 - f12 * f00;
-        const double C02 = f10 * f21 - f20 * f11;
-        const double C12 = f20 * f01 - f00 * f21;
-        const double C22 = f00 * f11 - f10 * f01;
-        const double J = f00 * C00 + f10 * C10 + f20 * C20;
-        const double I1 = f00 * f00 + f01 * f01 + f02 * f02 + f10 * f10 + f11 * f11 + f12 * f12 +
-                          f20 * f20 + f21 * f21 + f22 * f22;
-        const bool regular = J > 0.0 && 400.0 * J * J >= I1 * I1;
-        irregular |= regular ? 0u : (1u << l);
-        const double Js = regular ? J : 1.0;
-        const double jm13 = inverse_cbrt_v(Js);
-        const double jm23 = jm13 * jm13;
-        const double s1 = mu * jm23, s2 = s1 * I1 / (3.0 * Js);
-        const double P00 = s1 * f00 - s2 * C00;
-        const double P01 = s1 * f01 - s2 * C01;
-        const double P02 = s1 * f02 - s2 * C02;
-        const double P10 = s1 * f10 - s2 * C10;
-        const double P11 = s1 * f11 - s2 * C11;
-        const double P12 = s1 * f12 - s2 * C12;
-        const double P20 = s1 * f20 - s2 * C20;
-        const double P21 = s1 * f21 - s2 * C21;
-        const double P22 = s1 * f22 - s2 * C22;
-        // cof(A) = d det(A) / dA.
+        // T = M M^T, M = (G Ahat)^-1 = Ahat^-1 (I/g + (1 - 1/g) n n^T), Ahat^-1 n = w.
+        const double kw = iso ? 0.0 : 1.0 - ig2;
+        const double w0 = rb[6 * kLanes + l];
+        const double w1 = rb[7 * kLanes + l];
+        const double w2 = rb[8 * kLanes + l];
+        const double t00 = ig2 * rb[0 * kLanes + l] + kw * w0 * w0;
+        const double t01 = ig2 * rb[1 * kLanes + l] + kw * w0 * w1;
+        const double t02 = ig2 * rb[2 * kLanes + l] + kw * w0 * w2;
+        const double t11 = ig2 * rb[3 * kLanes + l] + kw * w1 * w1;
+        const double t12 = ig2 * rb[4 * kLanes + l] + kw * w1 * w2;
+        const double t22 = ig2 * rb[5 * kLanes + l] + kw * w2 * w2;
+        // B = A M M^T = F M^T.
+        const double b00 = a00 * t00 + a01 * t01 + a02 * t02;
+        const double b01 = a00 * t01 + a01 * t11 + a02 * t12;
+        const double b02 = a00 * t02 + a01 * t12 + a02 * t22;
+        const double b10 = a10 * t00 + a11 * t01 + a12 * t02;
+        const double b11 = a10 * t01 + a11 * t11 + a12 * t12;
+        const double b12 = a10 * t02 + a11 * t12 + a12 * t22;
+        const double b20 = a20 * t00 + a21 * t01 + a22 * t02;
+        const double b21 = a20 * t01 + a21 * t11 + a22 * t12;
+        const double b22 = a20 * t02 + a21 * t12 + a22 * t22;
+        // cof(A) = d det(A) / dA: columns a1 x a2, a2 x a0, a0 x a1.
         const double B00 = a11 * a22 - a21 * a12;
         const double B10 = a21 * a02 - a01 * a22;
         const double B20 = a01 * a12 - a11 * a02;
@@ -287,16 +265,29 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
         const double B02 = a10 * a21 - a20 * a11;
         const double B12 = a20 * a01 - a00 * a21;
         const double B22 = a00 * a11 - a10 * a01;
-        const double ps = pbar * (1.0 / 6.0);
-        const double D00 = V0 * (P00 * m00 + P01 * m01 + P02 * m02) + ps * B00;
-        const double D01 = V0 * (P00 * m10 + P01 * m11 + P02 * m12) + ps * B01;
-        const double D02 = V0 * (P00 * m20 + P01 * m21 + P02 * m22) + ps * B02;
-        const double D10 = V0 * (P10 * m00 + P11 * m01 + P12 * m02) + ps * B10;
-        const double D11 = V0 * (P10 * m10 + P11 * m11 + P12 * m12) + ps * B11;
-        const double D12 = V0 * (P10 * m20 + P11 * m21 + P12 * m22) + ps * B12;
-        const double D20 = V0 * (P20 * m00 + P21 * m01 + P22 * m02) + ps * B20;
-        const double D21 = V0 * (P20 * m10 + P21 * m11 + P22 * m12) + ps * B21;
-        const double D22 = V0 * (P20 * m20 + P21 * m21 + P22 * m22) + ps * B22;
+        // J = det A det M, I1 = tr(F F^T) = <A M M^T, A>.
+        const double detM = (iso ? ig2 * ig : ig2) * rb[9 * kLanes + l];
+        const double J = (a00 * B00 + a10 * B10 + a20 * B20) * detM;
+        const double I1 = b00 * a00 + b01 * a01 + b02 * a02 + b10 * a10 + b11 * a11 + b12 * a12 +
+                          b20 * a20 + b21 * a21 + b22 * a22;
+        const bool regular = J > 0.0 && 400.0 * J * J >= I1 * I1;
+        irregular |= regular ? 0u : (1u << l);
+        const double Js = regular ? J : 1.0;
+        const double jm13 = inverse_cbrt_v(Js);
+        const double jm23 = jm13 * jm13;
+        // P = s1 F - s2 cof(F), and cof(F) M^T = det(M) cof(A), so
+        // V0 P M^T + pbar cof(A) / 6 = V0 s1 B + (pbar / 6 - V0 s2 det M) cof(A).
+        const double s1 = mu * jm23, s2 = s1 * I1 / (3.0 * Js);
+        const double cb = V0 * s1, cc = pbar * (1.0 / 6.0) - V0 * s2 * detM;
+        const double D00 = cb * b00 + cc * B00;
+        const double D01 = cb * b01 + cc * B01;
+        const double D02 = cb * b02 + cc * B02;
+        const double D10 = cb * b10 + cc * B10;
+        const double D11 = cb * b11 + cc * B11;
+        const double D12 = cb * b12 + cc * B12;
+        const double D20 = cb * b20 + cc * B20;
+        const double D21 = cb * b21 + cc * B21;
+        const double D22 = cb * b22 + cc * B22;
         double* o = out + 12 * e;
         o[0] = D00 + D01 + D02;
         o[3] = -D00;
@@ -325,10 +316,10 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
           const double ig = 1.0 / tangential_growth(amp, gm);
           const double mu = muw * (1.0 - gm) + mug * gm;
           const double c1 = iso ? 0.0 : 1.0 - ig;
+          const double* fb = &fallback_[12 * e];
           for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c)
-              M(r, c) = ig * rb[(3 * r + c) * kLanes + l] +
-                        c1 * rb[(9 + r) * kLanes + l] * rb[(12 + c) * kLanes + l];
+              M(r, c) = ig * fb[3 * r + c] + c1 * rb[(6 + r) * kLanes + l] * fb[9 + c];
           const Eigen::Matrix3d F = A * M;
           Eigen::Matrix3d P;
           const double W = deviatoric_energy_stress(F, mu, P);

@@ -59,8 +59,12 @@ class ElasticBody {
   // per tet (ntp_): the 4 node indices; reference volume, ybar, mask
   std::vector<int> nodes_;
   std::vector<double> vref_, ybar_, gr_;
-  // per block: Ahat^-1 (9 rows of kLanes, row-major entries), w (3), n (3)
+  // per block, rows of kLanes: S = Ahat^-1 Ahat^-T (6: 00 01 02 11 12 22),
+  // w (3), 1 / det(Ahat) (1). With M = (G Ahat)^-1, M M^T =
+  // S / g^2 + (1 - 1/g^2) w w^T, so the kernel never forms M or F.
   std::vector<double> refb_;
+  // per tet: Ahat^-1 (9, row-major) and n (3), for the scalar fallback only
+  std::vector<double> fallback_;
   // per tet: (current volume, grown reference volume) interleaved, since
   // the nodal gather reads both; gm; volumetric factor q; energy
   std::vector<double> vv_, gm_, q_, energy_;
