@@ -9,6 +9,7 @@ pkgs=(
   libgmp-dev libmpfr-dev  # exact arithmetic CGAL links against
   libgsl-dev         # least-squares polynomial fits (volume-fit)
   libarpack2-dev     # shift-invert Lanczos eigen-solver (spangy)
+  libsuitesparse-dev # CHOLMOD sparse LDL^T for spangy's shift-invert solves
   zlib1g-dev         # compressed VTK XML arrays, gzip GIFTI, PNG
   libcli11-dev       # command-line parsing for every tool
   nlohmann-json3-dev # JSON results
