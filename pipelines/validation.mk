@@ -1,0 +1,51 @@
+# make -f pipelines/validation.mk BIN=$(pwd)/build/bin
+# Validation of the growth model on the simplest scene (issue 7): a slab with
+# a growing top film (scene-slab), grown by grow with the brain's code path,
+# measured by wrinkle-measure after each of NSEG chained segments.
+#   stiff film, mu_f/mu_s = 10 and 30: wrinkle wavelength and onset strain
+#     against the thin-film results; equal stiffness: creasing strain.
+# Film mu_f = --mu-grey = 1 (K = 5 as the brain), substrate --mu-white = mu_f/r.
+# h = 0.04 model units = 4 cells of 0.01 (--thickness-mm 2.36 = 59 h). Growth
+# normal y: the film grows in x and z, so the constraints give the uniaxial
+# plane-strain compression of the analytic results (README.md explains).
+# Runs are serial, 1 thread each; states go to $(W) (not committed).
+include pipelines/common.mk
+.NOTPARALLEL:
+
+W   ?= build/work/validation
+R   ?= results/validation
+RUN := pipelines/validation/run_case.sh
+COMMON_GROW := --thickening-mm 0 --mu-grey 1
+
+# case: NSEG T_END "scene options" "grow options"
+r10_ARGS := 40 1.0 "--nx 240 --nz 40 --spacing 0.01 --amplitude 1e-4 --growth-normal y" \
+  "$(COMMON_GROW) --dt-scale 2 --thickness-mm 2.36 --alpha 0.3333 --mu-white 0.1 --no-contact"
+r30_ARGS := 24 1.0 "--nx 216 --nz 30 --spacing 0.01 --amplitude 1e-4 --growth-normal y" \
+  "$(COMMON_GROW) --dt-scale 2 --thickness-mm 2.36 --alpha 0.163 --mu-white 0.033333 --no-contact"
+# The same film at half the loading rate on a shorter slab (2 predicted
+# wavelengths): is the late onset of r30 a dynamic lag?
+r30slow_ARGS := 16 1.0 "--nx 108 --nz 30 --spacing 0.01 --amplitude 1e-4 --growth-normal y" \
+  "$(COMMON_GROW) --dt-scale 2 --thickness-mm 2.36 --alpha 0.0815 --mu-white 0.033333 --no-contact"
+# Equal stiffness, thicker film (6 cells), contact on (creases self-contact).
+# The crease snaps through: at --dt-scale 2 grow stops with its step-size
+# blow-up error just after the crease forms, so this case runs at 1.
+r1_ARGS  := 30 1.0 "--nx 120 --nz 24 --spacing 0.01 --amplitude 1e-4 --growth-normal y" \
+  "$(COMMON_GROW) --dt-scale 1 --thickness-mm 3.54 --alpha 0.82 --mu-white 1"
+CASES := r10 r30 r1 r30slow
+
+all: $(R)/table.md $(R)/wrinkles.png $(R)/slab_r10.png $(R)/slab_r1.png
+
+$(R)/%.csv:
+	$(RUN) $(BIN) $(R) $(W) $* $($*_ARGS)
+
+$(R)/table.md: $(CASES:%=$(R)/%.csv) pipelines/validation/summarise.sh
+	pipelines/validation/summarise.sh $(R) > $@.tmp && mv $@.tmp $@
+
+$(R)/wrinkles.png: $(CASES:%=$(R)/%.csv) pipelines/validation/wrinkles.gp
+	gnuplot -e "R='$(R)'" pipelines/validation/wrinkles.gp
+
+$(R)/slab_%.png: $(R)/%.csv
+	$(BIN)/render -q -f $$(ls -v $(W)/$*/s*.vtu | tail -n1) -o $@ --view lateral \
+	  --width 1600 --height 360 --ao 0.5 --elevation 20
+
+.PHONY: all
