@@ -16,6 +16,7 @@ pkgs=(
   libgtest-dev       # unit tests
   libbenchmark-dev   # make bench
   gnuplot-nox        # charts
+  jq                 # pipelines/spangy_accuracy: collecting JSON results into CSV
   python3-meshio     # tests only: proves our VTK files are readable by meshio
 )
 missing=()
