@@ -27,9 +27,10 @@ r30_ARGS := 24 1.0 "--nx 216 --nz 30 --spacing 0.01 --amplitude 1e-4 --growth-no
 r30slow_ARGS := 16 1.0 "--nx 108 --nz 30 --spacing 0.01 --amplitude 1e-4 --growth-normal y" \
   "$(COMMON_GROW) --dt-scale 2 --thickness-mm 2.36 --alpha 0.0815 --mu-white 0.033333 --no-contact"
 # Equal stiffness, thicker film (6 cells), contact on (creases self-contact).
-# The crease snaps through: at --dt-scale 2 grow stops with its step-size
-# blow-up error just after the crease forms, so this case runs at 1.
-r1_ARGS  := 30 1.0 "--nx 120 --nz 24 --spacing 0.01 --amplitude 1e-4 --growth-normal y" \
+# The crease snaps through: one segment after it forms (t = 29/30) grow
+# stops with its step-size blow-up error at --dt-scale 2 and at 1 alike, so
+# the case ends at t = 28/30 (strain 0.434).
+r1_ARGS  := 28 0.9333333333 "--nx 120 --nz 24 --spacing 0.01 --amplitude 1e-4 --growth-normal y" \
   "$(COMMON_GROW) --dt-scale 1 --thickness-mm 3.54 --alpha 0.82 --mu-white 1"
 CASES := r10 r30 r1 r30slow
 

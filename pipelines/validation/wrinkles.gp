@@ -14,7 +14,7 @@ set xlabel 'film compressive strain 1 - 1/g'
 set ylabel 'RMS of w / h  (h = 0.04)'
 set logscale y
 set format y '10^{%L}'
-set key top left
+set key bottom right
 set grid
 set xrange [0:0.5]
 set arrow 1 from 0.112,graph 0 to 0.112,graph 1 nohead dt 2 lc rgb '#1f77b4'
@@ -22,7 +22,7 @@ set arrow 2 from ep(10),graph 0 to ep(10),graph 1 nohead dt 3 lc rgb '#1f77b4'
 set arrow 3 from 0.0538,graph 0 to 0.0538,graph 1 nohead dt 2 lc rgb '#d62728'
 set arrow 4 from ep(30),graph 0 to ep(30),graph 1 nohead dt 3 lc rgb '#d62728'
 set arrow 5 from 0.35,graph 0 to 0.35,graph 1 nohead dt 2 lc rgb '#2ca02c'
-set label 1 'dashed: incompressible prediction; dotted: plane-strain moduli with K = 5' at graph 0.35, graph 0.08
+set label 1 'dashed: incompressible prediction; dotted: plane-strain moduli with K = 5' at graph 0.02, graph 0.95
 plot R.'/r10.csv' every ::1 using 5:($6/h) with linespoints pt 7 ps 0.8 lc rgb '#1f77b4' title 'mu_f/mu_s = 10', \
      R.'/r30.csv' every ::1 using 5:($6/h) with linespoints pt 5 ps 0.8 lc rgb '#d62728' title 'mu_f/mu_s = 30', \
      R.'/r30slow.csv' every ::1 using 5:($6/h) with linespoints pt 4 ps 0.8 lc rgb '#ff7f0e' title 'mu_f/mu_s = 30, half loading rate', \
@@ -33,6 +33,7 @@ set title 'Top profile of the last state: vertical displacement w about its mean
 set xlabel 'reference x / Lx'
 set ylabel '(w - mean w) / h'
 set xrange [0:1]
+set key top left
 set autoscale y
 stats R.'/r10_profile.csv' every ::1 using 4 name 'A10' nooutput
 stats R.'/r30_profile.csv' every ::1 using 4 name 'A30' nooutput
