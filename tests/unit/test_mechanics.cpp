@@ -123,6 +123,14 @@ Body small_body(int n, unsigned seed, double jitter) {
   return b;
 }
 
+// max |a_ij|, as a plain loop: Eigen's vectorised cwiseAbs().maxCoeff()
+// trips a false GCC 12 -Wmaybe-uninitialized with AVX-512.
+double max_abs(const Points& a) {
+  double m = 0.0;
+  for (Eigen::Index i = 0; i < a.size(); ++i) m = std::max(m, std::fabs(a.data()[i]));
+  return m;
+}
+
 double total_energy(ElasticBody& body, const Points& x, double t) {
   Points f;
   double E = 0;
@@ -147,7 +155,7 @@ double gradient_error(ElasticBody& body, const Points& x0, double t) {
       x(i, c) = v;
       err = std::max(err, std::fabs(f(i, c) + (ep - em) / (2 * h)));
     }
-  return err / f.cwiseAbs().maxCoeff();
+  return err / max_abs(f);
 }
 
 }  // namespace
@@ -183,7 +191,7 @@ TEST(ElasticBody, RigidMotionGivesNoForceAndForcesRotateWithBody) {
   Points f;
   double E = 1;
   body.forces(x, 0.0, f, &E);  // t = 0: no growth
-  EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_LT(max_abs(f), 1e-13);
   EXPECT_NEAR(E, 0.0, 1e-14);
 
   // Grown and deformed: total force and torque vanish, forces co-rotate.
@@ -193,9 +201,9 @@ TEST(ElasticBody, RigidMotionGivesNoForceAndForcesRotateWithBody) {
   bd.forces(d.s.x, 0.5, f1);
   Points xr = (d.s.x * R.transpose()).rowwise() + c;
   bd.forces(xr, 0.5, f2);
-  const double scale = f1.cwiseAbs().maxCoeff();
+  const double scale = max_abs(f1);
   EXPECT_GT(scale, 1e-6);
-  EXPECT_LT((f2 - f1 * R.transpose()).cwiseAbs().maxCoeff(), 1e-12 * scale * 100);
+  EXPECT_LT(max_abs(Points(f2 - f1 * R.transpose())), 1e-12 * scale * 100);
   Eigen::Vector3d total = f1.colwise().sum().transpose(), torque = Eigen::Vector3d::Zero();
   for (Eigen::Index i = 0; i < f1.rows(); ++i)
     torque += d.s.x.row(i).transpose().cross(f1.row(i).transpose());
@@ -213,7 +221,7 @@ TEST(ElasticBody, IsotropicGrowthScaledShapeIsStressFree) {
   Points f;
   double E = 1;
   body.forces(g * b.s.X, t, f, &E);
-  EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(max_abs(f), 1e-12);
   EXPECT_NEAR(E, 0.0, 1e-15);
   // Grown reference nodal volumes sum to g^3 times the box volume.
   double V = 0;
