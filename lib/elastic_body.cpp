@@ -48,6 +48,7 @@ ElasticBody::ElasticBody(const Points& X, const Tets& tets, const Points& normal
   }
   vv_.resize(2 * ntp_);
   gm_.resize(ntp_);
+  q_.resize(ntp_);
   energy_.resize(ntp_);
   jn_.resize(nv_);
   vn0_.resize(nv_);
@@ -128,6 +129,7 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
   double* out = slots_.data();
   double* vv = vv_.data();
   double* gmv = gm_.data();
+  double* qv = q_.data();
   double* ev = energy_.data();
   double* jn = jn_.data();
   double* vn0 = vn0_.data();
@@ -183,22 +185,24 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
       jn[i] = s / s0;
     }
 
-    // Pass 3 (nodes): nodal pressure p_n = sum q_e / Vn0 over incident tets,
-    // q_e = V0 K (Jv - 1) / 4. q_e is recomputed for each of its 4 nodes
-    // rather than stored by a tet pass: one barrier less per evaluation.
+    // Pass 3 (tets): volumetric factor q_e = V0 K (Jv - 1) / 4.
+#pragma omp for schedule(static)
+    for (int e = 0; e < nt; ++e) {
+      const int* nd = tp + 4 * e;
+      const double jv = 0.25 * (jn[nd[0]] + jn[nd[1]] + jn[nd[2]] + jn[nd[3]]);
+      qv[e] = 0.25 * vv[2 * e + 1] * K * (jv - 1.0);
+      if (want_e) ev[e] = 0.5 * vv[2 * e + 1] * K * (jv - 1.0) * (jv - 1.0);
+    }
+
+    // Pass 4 (nodes): nodal pressure p_n = sum q_e / Vn0.
 #pragma omp for schedule(static)
     for (int i = 0; i < nv; ++i) {
       double s = 0.0;
-      for (int k = off[i]; k < off[i + 1]; ++k) {
-        const int e = sl[k] >> 2;
-        const int* nd = tp + 4 * e;
-        const double jv = 0.25 * (jn[nd[0]] + jn[nd[1]] + jn[nd[2]] + jn[nd[3]]);
-        s += 0.25 * vv[2 * e + 1] * K * (jv - 1.0);
-      }
+      for (int k = off[i]; k < off[i + 1]; ++k) s += qv[sl[k] >> 2];
       pn[i] = s / vn0[i];
     }
 
-    // Pass 4 (tets): dE/dA = V0 P M^T + pbar cof(A) / 6, M = (G Ahat)^-1,
+    // Pass 5 (tets): dE/dA = V0 P M^T + pbar cof(A) / 6, M = (G Ahat)^-1,
     // kLanes tets at a time with the regular closed form; tets that fail
     // its cheap regularity bound are redone one by one afterwards.
 #pragma omp for schedule(static)
@@ -336,15 +340,10 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
         }
       }
       if (want_e)
-        for (int l = 0; l < kLanes && e0 + l < nt; ++l) {
-          const int e = e0 + l;
-          const int* nd = tp + 4 * e;
-          const double jv = 0.25 * (jn[nd[0]] + jn[nd[1]] + jn[nd[2]] + jn[nd[3]]);
-          ev[e] = 0.5 * vv[2 * e + 1] * K * (jv - 1.0) * (jv - 1.0) + wdev[l];
-        }
+        for (int l = 0; l < kLanes && e0 + l < nt; ++l) ev[e0 + l] += wdev[l];
     }
 
-    // Pass 5 (nodes): gather corner forces.
+    // Pass 6 (nodes): gather corner forces.
 #pragma omp for schedule(static)
     for (int i = 0; i < nv; ++i) {
       double fx = 0.0, fy = 0.0, fz = 0.0;

@@ -66,8 +66,8 @@ class ElasticBody {
   // per tet: Ahat^-1 (9, row-major) and n (3), for the scalar fallback only
   std::vector<double> fallback_;
   // per tet: (current volume, grown reference volume) interleaved, since
-  // the nodal gather reads both; gm; energy
-  std::vector<double> vv_, gm_, energy_;
+  // the nodal gather reads both; gm; volumetric factor q; energy
+  std::vector<double> vv_, gm_, q_, energy_;
   // per node: J_n, Vn0, pressure p_n
   std::vector<double> jn_, vn0_, pn_;
   std::vector<double> slots_;  // 12 #T corner forces
