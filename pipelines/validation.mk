@@ -26,13 +26,22 @@ r30_ARGS := 24 1.0 "--nx 216 --nz 30 --spacing 0.01 --amplitude 1e-4 --growth-no
 # wavelengths): is the late onset of r30 a dynamic lag?
 r30slow_ARGS := 16 1.0 "--nx 108 --nz 30 --spacing 0.01 --amplitude 1e-4 --growth-normal y" \
   "$(COMMON_GROW) --dt-scale 2 --thickness-mm 2.36 --alpha 0.0815 --mu-white 0.033333 --no-contact"
+# The r30 slab with K = 2 instead of 5 (K/mu_s 60 instead of 150): does the
+# wavelength move toward the theory when the substrate is less nearly
+# incompressible (volumetric locking)?
+r30k2_ARGS := 24 1.0 "--nx 216 --nz 30 --spacing 0.01 --amplitude 1e-4 --growth-normal y" \
+  "$(COMMON_GROW) --dt-scale 2 --thickness-mm 2.36 --alpha 0.163 --mu-white 0.033333 --bulk 2 --no-contact"
+# The r30 case with another imperfection (seed 2): is the wavelength chosen
+# by the imperfection's spectrum?
+r30s2_ARGS := 24 1.0 "--nx 216 --nz 30 --spacing 0.01 --amplitude 1e-4 --seed 2 --growth-normal y" \
+  "$(COMMON_GROW) --dt-scale 2 --thickness-mm 2.36 --alpha 0.163 --mu-white 0.033333 --no-contact"
 # Equal stiffness, thicker film (6 cells), contact on (creases self-contact).
 # The crease snaps through: one segment after it forms (t = 29/30) grow
 # stops with its step-size blow-up error at --dt-scale 2 and at 1 alike, so
 # the case ends at t = 28/30 (strain 0.434).
 r1_ARGS  := 28 0.9333333333 "--nx 120 --nz 24 --spacing 0.01 --amplitude 1e-4 --growth-normal y" \
   "$(COMMON_GROW) --dt-scale 1 --thickness-mm 3.54 --alpha 0.82 --mu-white 1"
-CASES := r10 r30 r1 r30slow
+CASES := r10 r30 r1 r30slow r30k2 r30s2
 
 all: $(R)/table.md $(R)/wrinkles.png $(R)/slab_r10.png $(R)/slab_r1.png
 

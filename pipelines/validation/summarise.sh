@@ -12,8 +12,8 @@
 set -euo pipefail
 R=$1
 K=5 MUF=1 H=0.04 HC=0.06 A=1e-4
-row() { # case ratio
-  awk -F, -v r="$2" -v K=$K -v muf=$MUF -v h=$H -v A=$A -v name="$1" '
+row() { # case ratio [K]
+  awk -F, -v r="$2" -v K="${3:-$K}" -v muf=$MUF -v h=$H -v A=$A -v name="$1" '
     function nu(m) { return (3*K - 2*m) / (2*(3*K + m)) }
     function eb(m) { return 2*m / (1 - nu(m)) }
     NR == 1 { next }
@@ -29,9 +29,10 @@ row() { # case ratio
       if (!wl) { wl_s = "no wrinkles by strain " sprintf("%.3f", last); e1 = e2 = "-" }
       else { wl_s = sprintf("%.3f (n = %d, interpolated %.3f, at strain %.3f)", wl, n, wli, we)
              e1 = sprintf("%+.0f%%", 100*(wli/li - 1)); e2 = sprintf("%+.0f%%", 100*(wli/lp - 1)) }
-      printf "| %s, mu_f/mu_s = %g | wavelength | %.3f | %.3f | %s | %s | %s |\n", name, r, li, lp, wl_s, e1, e2
+      kk = (K == 5) ? "" : sprintf(", K = %g", K)
+      printf "| %s, mu_f/mu_s = %g%s | wavelength | %.3f | %.3f | %s | %s | %s |\n", name, r, kk, li, lp, wl_s, e1, e2
       if (on) { o1 = sprintf("%+.0f%%", 100*(on/ei - 1)); o2 = sprintf("%+.0f%%", 100*(on/ep - 1)) } else o1 = o2 = "-"
-      printf "| %s, mu_f/mu_s = %g | onset strain | %.4f | %.4f | %s | %s | %s |\n", name, r, ei, ep, on_s, o1, o2
+      printf "| %s, mu_f/mu_s = %g%s | onset strain | %.4f | %.4f | %s | %s | %s |\n", name, r, kk, ei, ep, on_s, o1, o2
     }' "$R/$1.csv"
 }
 crease() { # case
@@ -48,10 +49,12 @@ crease() { # case
       printf "| %s, mu_f = mu_s | creasing strain | 0.35 | - | %s%s | %s | - |\n", name, s, s2, err
     }' "$R/$1.csv"
 }
-echo "| case | quantity | predicted (incompressible) | predicted (plane-strain moduli, K = 5) | measured | error vs incompressible | error vs plane-strain moduli |"
+echo "| case | quantity | predicted (incompressible) | predicted (plane-strain moduli, K = 5 unless stated) | measured | error vs incompressible | error vs plane-strain moduli |"
 echo "|---|---|---|---|---|---|---|"
 [ -f "$R/r10.csv" ] && row r10 10
 [ -f "$R/r30.csv" ] && row r30 30
 [ -f "$R/r30slow.csv" ] && row r30slow 30
+[ -f "$R/r30k2.csv" ] && row r30k2 30 2
+[ -f "$R/r30s2.csv" ] && row r30s2 30
 [ -f "$R/r1.csv" ] && crease r1
 exit 0

@@ -26,6 +26,8 @@ set label 1 'dashed: incompressible prediction; dotted: plane-strain moduli with
 plot R.'/r10.csv' every ::1 using 5:($6/h) with linespoints pt 7 ps 0.8 lc rgb '#1f77b4' title 'mu_f/mu_s = 10', \
      R.'/r30.csv' every ::1 using 5:($6/h) with linespoints pt 5 ps 0.8 lc rgb '#d62728' title 'mu_f/mu_s = 30', \
      R.'/r30slow.csv' every ::1 using 5:($6/h) with linespoints pt 4 ps 0.8 lc rgb '#ff7f0e' title 'mu_f/mu_s = 30, half loading rate', \
+     R.'/r30k2.csv' every ::1 using 5:($6/h) with linespoints pt 6 ps 0.8 lc rgb '#9467bd' title 'mu_f/mu_s = 30, K = 2', \
+     R.'/r30s2.csv' every ::1 using 5:($6/h) with linespoints pt 8 ps 0.8 lc rgb '#8c564b' title 'mu_f/mu_s = 30, seed 2', \
      R.'/r1.csv'  every ::1 using 5:($6/0.06) with linespoints pt 9 ps 0.8 lc rgb '#2ca02c' title 'mu_f = mu_s (RMS / 0.06)', \
      1e-4/h with lines dt 4 lc rgb 'black' title 'A / h'
 unset arrow; unset label; unset logscale y; set format y '%g'
