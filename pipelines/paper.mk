@@ -4,13 +4,15 @@
 # `make -j2 paper` runs two thicknesses side by side; an interrupted run
 # resumes where it stopped (every file is written atomically).
 # Layout: $(W)/Hi<h>/GA<g>/{state.vtu, surface-wang.vtu, surface-tallinen.vtu,
-# gi.json, spangy.json, seconds.txt}.
+# gi.json, spangy.json, seconds.txt}. The volume fit uses one thickness
+# (VOL_HI): volume-fit takes one sample per GA and set, and the volume
+# barely depends on Hi (within 0.1% at 22 GW).
 include pipelines/common.mk
 .DEFAULT_GOAL := all
 
 HI     ?= 0.74 1.48 1.98 2.48 2.98 5.96
 GA     ?= 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40
-VOL_HI ?= 1.48 1.98 2.48 2.98
+VOL_HI ?= 2.48
 MORPHO_GA ?= 29 32 34 36 40
 W      ?= build/work/paper
 R      ?= results/paper
