@@ -1,0 +1,47 @@
+# The demo pipeline on a tiny mesh: two short grow segments, every tool once.
+# Checks that each output exists, parses and holds sane values, that a second
+# make has nothing to do, and that a run killed during grow and resumed ends
+# with the same bytes as an uninterrupted run.
+source "${BASH_SOURCE%/*}/helpers/common.sh"
+root=$(cd "${BASH_SOURCE%/*}/../.." && pwd)
+run() {  # run WORKDIR RESULTS [extra make args]
+  local w=$1 r=$2; shift 2
+  make --no-print-directory -C "$root" -f pipelines/demo.mk BIN="$BIN" W="$PWD/$w" R="$PWD/$r" \
+    GA="22 22.5 23" PICTURES="22 23" SPANGY_OPTS="--eigenpairs 120" \
+    PREP_OPTS="--surface-spacing 0.12 --interior-spacing 0.3" GROW_OPTS="--threads 1" "$@"
+}
+run w1 r1 > make1.log 2>&1 || { cat make1.log; fail "demo pipeline failed"; }
+
+for f in w1/state-GA23.vtu w1/surface-GA23.vtu w1/gi-GA23.json w1/spangy-GA23.json \
+         r1/table.csv r1/table.md r1/volume_fit.json r1/volume.png r1/surface-GA23.png; do
+  [ -s "$f" ] || fail "$f missing or empty"
+done
+# Sane values from the table: volume grows, GI >= 0.95, powers non-negative.
+awk -F, 'NR == 1 { next }
+  { ga[NR] = $2; vol[NR] = $3; if ($6 < 0.95) bad = bad " gi " $6
+    for (k = 7; k <= 13; ++k) if ($k != "" && $k < 0) bad = bad " power " $k }
+  END { for (i = 3; i <= NR; ++i) if (vol[i] <= vol[i-1]) bad = bad " volume " vol[i]
+        if (NR != 4) bad = bad " rows " NR - 1
+        if (bad != "") { print "bad table:" bad; exit 1 } }' r1/table.csv || fail "table values"
+head -c 8 r1/volume.png | od -An -tx1 | grep -q "89 50 4e 47" || fail "volume.png is not a PNG"
+grep -q '"volume_fit"' r1/volume_fit.json || fail "volume_fit.json lacks volume_fit"
+
+# A second make does nothing (only the phony 'all' prints the table).
+run w1 r1 -n > again.txt 2>&1
+if grep -E "$BIN/" again.txt; then fail "second make would run tools again"; fi
+
+# Interrupted during grow, then resumed: same final bytes.
+run w2 r2 > make2.log 2>&1 &
+pid=$!
+for _ in $(seq 1 200); do pgrep -f "grow .*w2/state-GA22.vtu" > /dev/null && break; sleep 0.05; done
+pkill -f "grow .*w2/state-GA22.vtu" || true
+wait $pid && fail "the interrupted make should have failed"
+[ -e w2/state-GA22.5.vtu ] && fail "a half-written state survived the kill"
+run w2 r2 > make3.log 2>&1 || { cat make3.log; fail "resumed pipeline failed"; }
+for f in state-GA23.vtu surface-GA23.vtu gi-GA23.json; do
+  cmp -s w1/$f w2/$f || fail "$f differs between the interrupted and the continuous run"
+done
+# spangy's JSON holds wall-clock timings and its input path: all else must be equal.
+"$BIN/json-diff" w1/spangy-GA23.json w2/spangy-GA23.json --rtol 0 --atol 0 --ignore timings_s --ignore surface \
+  || fail "spangy results differ between the interrupted and the continuous run"
+echo "pipeline ok"
