@@ -43,6 +43,12 @@ $(BUILD)/%.o: %.cpp
 # solve than Eigen's simplicial one on a 41k-vertex cortex (lib/sparse_ldlt.cpp).
 $(BUILD)/lib/sparse_ldlt.o: override CPPFLAGS += -DFOLDKIT_CHOLMOD=1
 
+# GCC 12 false positives at -O3: -Wrestrict on std::string concatenation
+# (GCC bug 105329) and -Wmaybe-uninitialized inside Eigen's AVX-512 packet
+# reductions. Silenced for these two files only.
+$(BUILD)/lib/mesh_compare.o: override CXXFLAGS += -Wno-restrict
+$(BUILD)/lib/volume_fit.o: override CXXFLAGS += -Wno-maybe-uninitialized
+
 $(LIBA): $(LIB_OBJ)
 	@flock $@.lock sh -c 'rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@'
 
