@@ -26,7 +26,9 @@ AtomicFile::~AtomicFile() {
   }
 }
 
-std::ostream& AtomicFile::stream() { return file_ ? static_cast<std::ostream&>(*file_) : std::cout; }
+std::ostream& AtomicFile::stream() {
+  return file_ ? static_cast<std::ostream&>(*file_) : std::cout;
+}
 
 void AtomicFile::commit() {
   if (!file_) {

@@ -9,8 +9,8 @@
 
 namespace foldkit {
 
-constexpr double kGaMin = 22.0;       // weeks; t(22) = 0
-constexpr double kGaMax = 44.0;       // weeks; t(GA) is monotone on [22, 44]
+constexpr double kGaMin = 22.0;           // weeks; t(22) = 0
+constexpr double kGaMax = 44.0;           // weeks; t(GA) is monotone on [22, 44]
 constexpr double kMmPerModelUnit = 59.0;  // BLL at 22 GW, mm
 
 // t(GA) = 6.926e-5 GA^3 - 0.00665 GA^2 + 0.250 GA - 3.0189, shifted by 2.0e-5
@@ -32,7 +32,11 @@ double bll_mm(BllModel m, double ga_weeks);
 // The study's fit of simulated brain volume: 0.59 GA^2 - 12.77 GA + 53.46 (ml).
 double volume_reference_ml(double ga_weeks);
 
-inline double mm_to_model(double mm) { return mm / kMmPerModelUnit; }
-inline double model_to_mm(double u) { return u * kMmPerModelUnit; }
+inline double mm_to_model(double mm) {
+  return mm / kMmPerModelUnit;
+}
+inline double model_to_mm(double u) {
+  return u * kMmPerModelUnit;
+}
 
 }  // namespace foldkit

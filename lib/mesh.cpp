@@ -59,8 +59,8 @@ void validate(const Mesh& m) {
   auto check = [](const DataMap& map, const char* kind, std::size_t expected) {
     for (const auto& [name, a] : map) {
       if (expected != static_cast<std::size_t>(-1) && a.tuples() != expected)
-        throw Error(std::string(kind) + " array '" + name + "' has " +
-                    std::to_string(a.tuples()) + " tuples, expected " + std::to_string(expected));
+        throw Error(std::string(kind) + " array '" + name + "' has " + std::to_string(a.tuples()) +
+                    " tuples, expected " + std::to_string(expected));
       for (std::size_t i = 0; i < a.values.size(); ++i)
         if (!std::isfinite(a.values[i]))
           throw Error(std::string(kind) + " array '" + name + "' has a non-finite value at tuple " +

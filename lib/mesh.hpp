@@ -30,7 +30,9 @@ struct DataArray {
 
   std::size_t tuples() const { return components > 0 ? values.size() / components : 0; }
   double& operator()(std::size_t tuple, int comp = 0) { return values[tuple * components + comp]; }
-  double operator()(std::size_t tuple, int comp = 0) const { return values[tuple * components + comp]; }
+  double operator()(std::size_t tuple, int comp = 0) const {
+    return values[tuple * components + comp];
+  }
 
   static DataArray scalar(double v) { return DataArray{1, {v}, ScalarType::Float64}; }
 };

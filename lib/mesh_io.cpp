@@ -12,9 +12,9 @@ namespace foldkit {
 
 const std::vector<const MeshFormat*>& mesh_formats() {
   // Sniffing order: the most specific signatures first.
-  static const std::vector<const MeshFormat*> all = {&vtu_format(),    &gifti_format(),
-                                                     &vtk_format(),    &off_format(),
-                                                     &stl_format(),    &netgen_format()};
+  static const std::vector<const MeshFormat*> all = {&vtu_format(), &gifti_format(),
+                                                     &vtk_format(), &off_format(),
+                                                     &stl_format(), &netgen_format()};
   return all;
 }
 
@@ -24,7 +24,8 @@ std::string extension_of(const std::string& path) {
   auto dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
   std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 std::string known_extensions() {

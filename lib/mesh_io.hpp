@@ -16,9 +16,9 @@
 namespace foldkit {
 
 struct MeshFormat {
-  std::string name;                      // "vtu"
-  std::vector<std::string> extensions;   // {".vtu"}
-  bool reads_tets, writes_tets;          // what the format can hold
+  std::string name;                     // "vtu"
+  std::vector<std::string> extensions;  // {".vtu"}
+  bool reads_tets, writes_tets;         // what the format can hold
   // True when the first bytes of a stream look like this format.
   bool (*sniff)(std::string_view head);
   // Parse a whole file held in memory. `source` names it in error messages.

@@ -55,8 +55,8 @@ void Progress::update(double done, const std::string& status) {
   } else {
     if (last_report_ >= 0 && pct < last_report_ + every_ && frac < 1.0) return;
     last_report_ = std::floor(pct / every_) * every_;
-    std::fprintf(stderr, "%s: %5.1f%% %s elapsed %s ETA %s\n", label_.c_str(), pct,
-                 status.c_str(), format_seconds(el).c_str(), format_seconds(eta).c_str());
+    std::fprintf(stderr, "%s: %5.1f%% %s elapsed %s ETA %s\n", label_.c_str(), pct, status.c_str(),
+                 format_seconds(el).c_str(), format_seconds(eta).c_str());
   }
   std::fflush(stderr);
 }

@@ -126,7 +126,8 @@ std::string study_text(std::vector<StudyRow> rows, bool markdown) {
 
 std::string study_folding_markdown(const std::vector<StudyRow>& rows) {
   std::string out = "| Hi (mm) |";
-  for (double ga : kStudyFoldingGa) out += " GW " + fmt("%.0f", ga) + " ours | GW " + fmt("%.0f", ga) + " study |";
+  for (double ga : kStudyFoldingGa)
+    out += " GW " + fmt("%.0f", ga) + " ours | GW " + fmt("%.0f", ga) + " study |";
   out += "\n|---:|";
   for (std::size_t i = 0; i < kStudyFoldingGa.size(); ++i) out += "---:|---:|";
   out += "\n";

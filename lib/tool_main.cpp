@@ -14,10 +14,18 @@ int g_threads = 0;
 std::string g_name = "foldkit";
 }  // namespace
 
-bool quiet() { return g_quiet; }
-bool force() { return g_force; }
-int threads() { return g_threads; }
-const std::string& tool_name() { return g_name; }
+bool quiet() {
+  return g_quiet;
+}
+bool force() {
+  return g_force;
+}
+int threads() {
+  return g_threads;
+}
+const std::string& tool_name() {
+  return g_name;
+}
 
 void check_output(const std::string& path) {
   if (path.empty()) throw UsageError("empty output path");
@@ -30,7 +38,9 @@ void check_output(const std::string& path) {
 void info(const std::string& message) {
   if (!g_quiet) std::cerr << g_name << ": " << message << "\n";
 }
-void warn(const std::string& message) { std::cerr << g_name << ": warning: " << message << "\n"; }
+void warn(const std::string& message) {
+  std::cerr << g_name << ": warning: " << message << "\n";
+}
 
 }  // namespace foldkit::cli
 
