@@ -53,7 +53,7 @@ const MeshFormat& format_for_path(const std::string& path) {
   return *f;
 }
 
-Mesh read_mesh(const std::string& path) {
+Mesh read_mesh_as_stored(const std::string& path) {
   return with_context("reading " + (path == "-" ? std::string("stdin") : path), [&] {
     std::string bytes = read_file(path);
     const MeshFormat* fmt = nullptr;
@@ -69,11 +69,17 @@ Mesh read_mesh(const std::string& path) {
       fmt = &format_for_path(path);
     }
     if (bytes.empty()) throw Error("file is empty");
-    Mesh m = fmt->read(bytes, path == "-" ? "stdin" : path);
+    return fmt->read(bytes, path == "-" ? "stdin" : path);
+  });
+}
+
+Mesh read_mesh(const std::string& path) {
+  Mesh m = read_mesh_as_stored(path);
+  with_context("reading " + (path == "-" ? std::string("stdin") : path), [&] {
     validate(m);
     repair_orientation(m);
-    return m;
   });
+  return m;
 }
 
 void write_mesh(const Mesh& mesh, const std::string& path, const std::string& format) {

@@ -39,6 +39,10 @@ const MeshFormat& format_for_path(const std::string& path);
 // outward oriented). Errors name the file.
 Mesh read_mesh(const std::string& path);
 
+// The file as stored: parsed, but neither validated nor re-oriented (for
+// tools that compare exactly what another tool wrote, e.g. mesh-diff).
+Mesh read_mesh_as_stored(const std::string& path);
+
 // Writes atomically. `format` empty: by extension of `path`, or vtu for "-".
 void write_mesh(const Mesh& mesh, const std::string& path, const std::string& format = "");
 

@@ -18,27 +18,6 @@ double rel = 1e-9, abs_tol = 1e-12;
 int max_reports = 20;
 std::vector<std::string> ignore;
 
-// The file as written: no orientation repair, so the comparison sees exactly
-// what the producing tool wrote.
-Mesh read_raw(const std::string& path) {
-  return with_context("reading " + (path == "-" ? std::string("stdin") : path), [&] {
-    std::string bytes = read_file(path);
-    const MeshFormat* fmt = nullptr;
-    if (path == "-") {
-      std::string_view head(bytes.data(), std::min<std::size_t>(bytes.size(), 4096));
-      for (const auto* f : mesh_formats())
-        if (f->sniff(head)) {
-          fmt = f;
-          break;
-        }
-      if (!fmt) throw Error("cannot recognise the format of the data on stdin");
-    } else {
-      fmt = &format_for_path(path);
-    }
-    if (bytes.empty()) throw Error("file is empty");
-    return fmt->read(bytes, path == "-" ? "stdin" : path);
-  });
-}
 }  // namespace
 
 ToolSpec spec() {
@@ -66,7 +45,7 @@ void usage(CLI::App& app) {
 
 void run() {
   if (path_a == "-" && path_b == "-") throw UsageError("only one of A and B can be stdin");
-  Mesh a = read_raw(path_a), b = read_raw(path_b);
+  Mesh a = read_mesh_as_stored(path_a), b = read_mesh_as_stored(path_b);
   MeshComparison r = mesh_compare(a, b, Tolerance{rel, abs_tol}, max_reports, ignore);
   if (r.same()) {
     std::ostringstream msg;
