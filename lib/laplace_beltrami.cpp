@@ -38,13 +38,4 @@ void laplace_beltrami(const Points& V, const Tris& F, SparseMatrixd& L, SparseMa
   B.makeCompressed();
 }
 
-double surface_area(const Points& V, const Tris& F) {
-  double a = 0;
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    const Eigen::Vector3d p0 = V.row(F(f, 0)), p1 = V.row(F(f, 1)), p2 = V.row(F(f, 2));
-    a += 0.5 * (p1 - p0).cross(p2 - p0).norm();
-  }
-  return a;
-}
-
 }  // namespace foldkit

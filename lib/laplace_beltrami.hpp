@@ -22,7 +22,4 @@ using SparseMatrixd = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 // Eigenpairs of L phi = lambda B phi have lambda in 1/length^2.
 void laplace_beltrami(const Points& V, const Tris& F, SparseMatrixd& L, SparseMatrixd& B);
 
-// Surface area (sum of triangle areas), length unit squared.
-double surface_area(const Points& V, const Tris& F);
-
 }  // namespace foldkit

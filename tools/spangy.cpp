@@ -17,6 +17,7 @@
 #include "eigenpairs_file.hpp"
 #include "error.hpp"
 #include "laplace_beltrami.hpp"
+#include "surface_measures.hpp"
 #include "mean_curvature.hpp"
 #include "mesh_io.hpp"
 #include "progress.hpp"
@@ -137,7 +138,7 @@ void run() {
   t = Clock::now();
   SparseMatrixd L, B;
   laplace_beltrami(m.points, F, L, B);
-  const double area = surface_area(m.points, F);
+  const double area = total_area(m.points, F);
   const double t_asm = since(t);
 
   // Eigenpairs.

@@ -10,6 +10,7 @@
 #include "error.hpp"
 #include "icosphere.hpp"
 #include "laplace_beltrami.hpp"
+#include "surface_measures.hpp"
 
 using namespace foldkit;
 
@@ -56,7 +57,7 @@ TEST(LaplaceBeltrami, MatricesOfBox) {
   Eigen::VectorXd one = Eigen::VectorXd::Ones(8);
   EXPECT_LT((L * one).cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_LT((Eigen::MatrixXd(L) - Eigen::MatrixXd(L).transpose()).cwiseAbs().maxCoeff(), 1e-15);
-  EXPECT_NEAR(surface_area(m.points, m.cells), 7.0, 1e-14);
+  EXPECT_NEAR(total_area(m.points, m.cells), 7.0, 1e-14);
 }
 
 TEST(LaplaceBeltrami, BoxEigenvalues) {
@@ -78,7 +79,7 @@ class Icosphere : public ::testing::TestWithParam<IcoRow> {};
 TEST_P(Icosphere, EigenvaluesAndMultiplicities) {
   const IcoRow r = GetParam();
   Mesh m = icosphere(r.subdivisions);
-  EXPECT_NEAR(surface_area(m.points, m.cells), r.area, 1e-6);
+  EXPECT_NEAR(total_area(m.points, m.cells), r.area, 1e-6);
   EigenPairs e = solve(m, 26);
   const Eigen::VectorXd& v = e.values;
   auto near = [](double a, double b) { return std::abs(a - b) <= 1e-6 * b; };
