@@ -31,11 +31,18 @@ run w1 r1 -n > again.txt 2>&1
 if grep -E "$BIN/" again.txt; then fail "second make would run tools again"; fi
 
 # Interrupted during grow, then resumed: same final bytes.
-run w2 r2 > make2.log 2>&1 &
-pid=$!
-for _ in $(seq 1 200); do pgrep -f "grow .*w2/state-GA22.vtu" > /dev/null && break; sleep 0.05; done
-pkill -f "grow .*w2/state-GA22.vtu" || true
-wait $pid && fail "the interrupted make should have failed"
+# The tiny grow lasts a fraction of a second, so the kill can miss it on a
+# busy machine: then start over (at most 5 tries) rather than pass untested.
+killed=0
+for try in 1 2 3 4 5; do
+  rm -rf w2 r2
+  run w2 r2 > make2.log 2>&1 &
+  pid=$!
+  for _ in $(seq 1 400); do pgrep -f "grow .*w2/state-GA22.vtu" > /dev/null && break; sleep 0.02; done
+  pkill -f "grow .*w2/state-GA22.vtu" || true
+  if ! wait $pid; then killed=1; break; fi
+done
+[ $killed -eq 1 ] || fail "could not interrupt the pipeline during grow in 5 tries"
 [ -e w2/state-GA22.5.vtu ] && fail "a half-written state survived the kill"
 run w2 r2 > make3.log 2>&1 || { cat make3.log; fail "resumed pipeline failed"; }
 for f in state-GA23.vtu surface-GA23.vtu gi-GA23.json; do
