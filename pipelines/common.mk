@@ -2,7 +2,7 @@
 # chains grow segments GA_1 -> GA_2 -> ... one file per state.
 BIN ?= $(abspath build/bin)
 .DELETE_ON_ERROR:
-.SECONDARY:
+.PRECIOUS: %.vtu %.json %.png %.txt %.csv %.md
 .SUFFIXES:
 
 # Consecutive pairs of a list: $(call pairs,22 24 26) -> 22:24 24:26
