@@ -66,7 +66,7 @@ $(foreach h,$(HI),$(foreach p,$(call pairs,$(GA)),$(eval $(call grow_rule,$(h),$
 
 dirs      := $(foreach h,$(HI),$(foreach g,$(GA),$(W)/Hi$(h)/GA$(g)))
 rows      := $(foreach h,$(HI),$(foreach g,$(GA),$(h),$(W)/Hi$(h)/GA$(g)/surface-wang.vtu,$(W)/Hi$(h)/GA$(g)/gi.json,$(W)/Hi$(h)/GA$(g)/spangy.json))
-measures  := $(foreach d,$(dirs),$(d)/gi.json $(d)/spangy.json)
+measures  := $(foreach d,$(dirs),$(d)/surface-wang.vtu $(d)/gi.json $(d)/spangy.json)
 vol_wang  := $(foreach h,$(filter $(VOL_HI),$(HI)),$(foreach g,$(GA),$(W)/Hi$(h)/GA$(g)/surface-wang.vtu))
 vol_tall  := $(vol_wang:%-wang.vtu=%-tallinen.vtu)
 morpho    := $(foreach h,$(HI),$(foreach g,$(filter $(MORPHO_GA),$(GA)),$(W)/Hi$(h)/GA$(g)/lateral.png))

@@ -7,6 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "atomic_file.hpp"
 #include "cli.hpp"
 #include "error.hpp"
 #include "growth_schedule.hpp"
@@ -18,7 +21,7 @@ namespace foldkit::cli {
 
 namespace {
 struct Options {
-  std::string input, output, log;
+  std::string input, output, log, report;
   double to_ga = 0;
   int log_every = 100;
   bool override_params = false;
@@ -173,6 +176,9 @@ void usage(CLI::App& app) {
   app.add_option("--log", opt.log,
                  "CSV of step, t, GA, kinetic and elastic energy, max displacement, inverted "
                  "tets, contact pairs (written as the run goes)");
+  app.add_option("--report", opt.report,
+                 "JSON summary of the segment: GA and steps from/to, dt, tets, nodes, wall "
+                 "seconds, ns per tet-step, inverted tets (written after the state)");
   app.add_option("--log-every", opt.log_every, "log every N global steps")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -181,6 +187,7 @@ void usage(CLI::App& app) {
 void run() {
   check_output(opt.output);
   if (!opt.log.empty()) check_output(opt.log);
+  if (!opt.report.empty()) check_output(opt.report);
   State s = read_state(opt.input);
   const bool first = !s.params_set;
   apply_params(s);
@@ -200,6 +207,7 @@ void run() {
   }
   const long long n1 = std::max(n0, step_of_time(t_of_ga(opt.to_ga), dt));
 
+  const double ga_from = s.ga;
   Simulation sim(s, n0);
   std::ofstream log;
   if (!opt.log.empty()) {
@@ -246,6 +254,24 @@ void run() {
                 tet_steps > 0 ? 1e9 * secs / tet_steps : 0.0, inverted);
   bar.finish(line);
   if (inverted > 0) warn(std::to_string(inverted) + " tets are inverted in the output state");
+  if (!opt.report.empty()) {
+    nlohmann::ordered_json j;
+    j["input"] = opt.input;
+    j["output"] = opt.output;
+    j["GA_from"] = ga_from;
+    j["GA_to"] = opt.to_ga;
+    j["step_from"] = n0;
+    j["step_to"] = n1;
+    j["steps"] = total;
+    j["dt"] = dt;
+    j["mesh_spacing"] = s.mesh_spacing;
+    j["tets"] = sim.num_tets();
+    j["nodes"] = sim.num_points();
+    j["wall_s"] = secs;
+    j["ns_per_tet_step"] = tet_steps > 0 ? 1e9 * secs / tet_steps : 0.0;
+    j["inverted_tets"] = inverted;
+    write_file_atomic(opt.report, j.dump(2) + "\n");
+  }
 }
 
 }  // namespace foldkit::cli

@@ -1,0 +1,99 @@
+# make -f pipelines/convergence.mk BIN=$(pwd)/build/bin
+# Growth simulation: accuracy against cost (issue 7). The default brain grown
+# 22 -> 29 -> 34 GW over a grid of surface spacings for three initial
+# thicknesses (2.48 mm, thin 1.48, thick 5.96), and, on one mesh, over
+# --dt-scale and --density (mass scaling). Every run is measured at 29 and
+# 34 GW (Wang BLL surface: volume, GI, SPANGY band powers) and compared with
+# the finest spacing of its thickness. Runs use one thread each (make -j2 runs
+# two side by side); the cost is CPU seconds of mesh-prep and grow (user +
+# sys, steadier than wall time on a shared machine; for a one-thread run they
+# are its wall time on a quiet machine).
+# Layout: $(W)/<case>/{GA22,GA29,GA34}.vtu, prep.time, grow<ga>.time,
+# grow<ga>.json (grow --report), surf<ga>.vtu, gi<ga>.json, spangy<ga>.json,
+# table.csv (study-table rows), run.json; $(R)/runs.csv collects them.
+include pipelines/common.mk
+.DEFAULT_GOAL := all
+
+W ?= build/work/convergence
+R ?= results/convergence
+Q := --quiet --force --threads 1
+SPANGY_OPTS ?= --eigenpairs 1500
+COLLECT := pipelines/convergence/collect.sh
+
+# case name -> Hi (mm), surface spacing (model units), dt-scale, density.
+# s<spacing>: spacing ladder; *_dt<x>, *_rho<x>: variations on the 0.05 mesh.
+LADDER_2.48 ?= 0.08 0.065 0.05 0.04 0.032 0.027 0.022
+LADDER_1.48 ?= 0.05 0.04 0.032 0.027 0.022
+LADDER_5.96 ?= 0.08 0.065 0.05 0.04 0.032
+DT_SCALES   ?= 0.5 1.5 2 3
+DENSITIES   ?= 0.0025 0.04 0.16
+VARY_SPACING ?= 0.05
+
+ladder_cases = $(foreach s,$(LADDER_$(1)),H$(1)_s$(s))
+CASES := $(call ladder_cases,2.48) \
+  $(foreach d,$(DT_SCALES),H2.48_s$(VARY_SPACING)_dt$(d)) \
+  $(foreach r,$(DENSITIES),H2.48_s$(VARY_SPACING)_rho$(r)) \
+  $(call ladder_cases,1.48) $(call ladder_cases,5.96)
+
+# Fields of a case name: H<hi>_s<spacing>[_dt<x>|_rho<x>]
+hi_of      = $(patsubst H%,%,$(word 1,$(subst _, ,$(1))))
+spacing_of = $(patsubst s%,%,$(word 2,$(subst _, ,$(1))))
+var_of     = $(word 3,$(subst _, ,$(1)))
+dt_of      = $(or $(patsubst dt%,%,$(filter dt%,$(call var_of,$(1)))),1)
+rho_of     = $(or $(patsubst rho%,%,$(filter rho%,$(call var_of,$(1)))),0.01)
+TIME = /usr/bin/time -f "%e %U %S" -o
+
+define case_rules
+$(W)/$(1)/GA22.vtu: $(BIN)/mesh-prep
+	@mkdir -p $$(@D)
+	@echo "[convergence] $(1): mesh-prep (surface spacing $(call spacing_of,$(1)))"
+	@$(TIME) $$(@D)/prep.time $(BIN)/mesh-prep --surface-spacing $(call spacing_of,$(1)) $(Q) -o $$@
+$(W)/$(1)/GA29.vtu: $(W)/$(1)/GA22.vtu $(BIN)/grow
+	@echo "[convergence] $(1): grow 22 -> 29 GW"
+	@$(TIME) $$(@D)/grow29.time $(BIN)/grow $$< --to-ga 29 --thickness-mm $(call hi_of,$(1)) \
+	  --dt-scale $(call dt_of,$(1)) --density $(call rho_of,$(1)) --report $$(@D)/grow29.json $(Q) -o $$@
+$(W)/$(1)/GA34.vtu: $(W)/$(1)/GA29.vtu $(BIN)/grow
+	@echo "[convergence] $(1): grow 29 -> 34 GW"
+	@$(TIME) $$(@D)/grow34.time $(BIN)/grow $$< --to-ga 34 --report $$(@D)/grow34.json $(Q) -o $$@
+$(W)/$(1)/table.csv: $(foreach g,29 34,$(W)/$(1)/surf$(g).vtu $(W)/$(1)/gi$(g).json $(W)/$(1)/spangy$(g).json) $(BIN)/study-table
+	@$(BIN)/study-table $(foreach g,29 34,$(call hi_of,$(1)),$(W)/$(1)/surf$(g).vtu,$(W)/$(1)/gi$(g).json,$(W)/$(1)/spangy$(g).json) \
+	  --csv $$@ $(Q) > /dev/null
+$(W)/$(1)/run.json: $(W)/$(1)/table.csv $(W)/$(1)/GA34.vtu pipelines/convergence/run_json.sh
+	@pipelines/convergence/run_json.sh $(W)/$(1) $(1) $(call hi_of,$(1)) $(call spacing_of,$(1)) \
+	  $(call dt_of,$(1)) $(call rho_of,$(1)) > $$@.tmp && mv $$@.tmp $$@
+endef
+$(foreach c,$(CASES),$(eval $(call case_rules,$(c))))
+
+$(W)/%/surf29.vtu: $(W)/%/GA29.vtu $(BIN)/surface-extract
+	@$(BIN)/surface-extract $< --bll-model wang $(Q) -o $@
+$(W)/%/surf34.vtu: $(W)/%/GA34.vtu $(BIN)/surface-extract
+	@$(BIN)/surface-extract $< --bll-model wang $(Q) -o $@
+$(W)/%/gi29.json: $(W)/%/surf29.vtu $(BIN)/gi
+	@$(BIN)/gi $< $(Q) -o $@
+$(W)/%/gi34.json: $(W)/%/surf34.vtu $(BIN)/gi
+	@$(BIN)/gi $< $(Q) -o $@
+$(W)/%/spangy29.json: $(W)/%/surf29.vtu $(BIN)/spangy
+	@$(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
+$(W)/%/spangy34.json: $(W)/%/surf34.vtu $(BIN)/spangy
+	@$(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
+
+all: $(R)/runs.csv $(R)/speed_accuracy.png $(R)/convergence.md
+
+$(R)/runs.csv: $(CASES:%=$(W)/%/run.json) $(COLLECT)
+	@mkdir -p $(R)
+	@$(COLLECT) $(CASES:%=$(W)/%/run.json) > $@.tmp && mv $@.tmp $@
+
+$(R)/speed_accuracy.png: $(R)/runs.csv pipelines/convergence/speed_accuracy.gp
+	@gnuplot -e "runs='$(R)/runs.csv'; out='$@.tmp.png'" pipelines/convergence/speed_accuracy.gp && mv $@.tmp.png $@
+
+$(R)/convergence.md: $(R)/runs.csv pipelines/convergence/table.sh
+	@pipelines/convergence/table.sh $(R)/runs.csv > $@.tmp && mv $@.tmp $@
+
+# Pictures of the finest and coarsest Hi 2.48 runs at 34 GW (fold positions).
+pictures: $(foreach s,$(firstword $(LADDER_2.48)) 0.05 $(lastword $(LADDER_2.48)),$(R)/H2.48_s$(s)_GA34.png)
+$(R)/%_GA34.png: $(W)/%/surf34.vtu $(BIN)/render
+	@$(BIN)/render $< --view lateral --width 640 --height 420 $(Q) -o $@
+
+runs: $(CASES:%=$(W)/%/run.json)
+
+.PHONY: all pictures runs
