@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Collects run.json files into one CSV row per run, with relative errors
+# against the reference run of the same thickness: the finest surface spacing
+# at the default --dt-scale 1 and --density 0.01.
+# Columns: family (spacing, dt-scale or density: the varied parameter), the
+# settings, H/a (initial cortical thickness over the model mesh spacing), cost,
+# measures at 29 and 34 GW, errors e_<measure>_<ga> = |x - x_ref| / |x_ref|
+# (gix = GI - 1, the excess area, a stricter view of GI).
+# Usage: collect.sh RUN.json...
+set -euo pipefail
+jq -s -r '
+  def fold: .folding_power;
+  def rel(a; b): if b == 0 then null else ((a - b) / b | fabs) end;
+  def family: if .dt_scale != 1 then "dt-scale" elif .density != 0.01 then "density" else "spacing" end;
+  (map(select(.dt_scale == 1 and .density == 0.01)) | group_by(.hi_mm)
+   | map({key: (.[0].hi_mm | tostring), value: (min_by(.spacing))}) | from_entries) as $ref
+  | (["case", "family", "hi_mm", "spacing", "mesh_spacing", "h_over_a", "dt_scale", "density",
+      "tets", "nodes", "steps34", "cpu29_s", "cpu34_s", "inverted34", "ref",
+      "volume29", "gi29", "fold29", "b6_29", "volume34", "gi34", "fold34", "b6_34",
+      "e_volume29", "e_gi29", "e_gix29", "e_fold29", "e_b6_29",
+      "e_volume34", "e_gi34", "e_gix34", "e_fold34", "e_b6_34"] | @csv),
+    (sort_by(.hi_mm, family, .spacing, .dt_scale, .density)[]
+     | $ref[.hi_mm | tostring] as $r
+     | [.case, family, .hi_mm, .spacing, .mesh_spacing, (.hi_mm / 59 / .mesh_spacing), .dt_scale,
+        .density, .tets, .nodes, .steps34, .cpu29_s, .cpu34_s, .inverted34, $r.case,
+        .ga29.volume_ml, .ga29.gi, (.ga29 | fold), .ga29.B6,
+        .ga34.volume_ml, .ga34.gi, (.ga34 | fold), .ga34.B6,
+        rel(.ga29.volume_ml; $r.ga29.volume_ml), rel(.ga29.gi; $r.ga29.gi),
+        rel(.ga29.gi - 1; $r.ga29.gi - 1), rel(.ga29 | fold; $r.ga29 | fold),
+        rel(.ga29.B6; $r.ga29.B6),
+        rel(.ga34.volume_ml; $r.ga34.volume_ml), rel(.ga34.gi; $r.ga34.gi),
+        rel(.ga34.gi - 1; $r.ga34.gi - 1), rel(.ga34 | fold; $r.ga34 | fold),
+        rel(.ga34.B6; $r.ga34.B6)] | @csv)
+' "$@"

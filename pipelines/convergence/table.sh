@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Markdown tables of runs.csv (collect.sh): one table per thickness, then
+# the cheapest run within 5% of the reference on each measure.
+# Usage: table.sh runs.csv
+set -euo pipefail
+awk -F, '
+function pct(x) { return x == "" ? "-" : sprintf("%.1f", 100 * x) }
+NR == 1 { for (i = 1; i <= NF; i++) { gsub(/"/, "", $i); c[$i] = i }; next }
+{ gsub(/"/, ""); n++; for (i = 1; i <= NF; i++) v[n, i] = $i
+  h = $c["hi_mm"]; if (!(h in seen)) { seen[h] = 1; his[++nh] = h } }
+END {
+  print "Errors in % against the reference run of the same Hi (finest spacing, dt-scale 1,"
+  print "density 0.01). CPU s: mesh-prep + grow 22 -> 34 GW, one thread. H/a: initial"
+  print "cortical thickness over the mesh spacing a. gix: GI - 1."
+  for (k = 1; k <= nh; k++) {
+    h = his[k]
+    printf "\n### Hi = %s mm\n\n", h
+    print "| run | varied | tets | H/a | steps to 34 | CPU s | volume 29 | GI 29 | gix 29 | fold 29 | B6 29 | volume 34 | GI 34 | gix 34 | fold 34 | B6 34 | fold 34 value |"
+    print "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    for (r = 1; r <= n; r++) if (v[r, c["hi_mm"]] == h)
+      printf "| %s | %s | %d | %.2f | %d | %.1f | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.2f |\n",
+        v[r, c["case"]], v[r, c["family"]], v[r, c["tets"]], v[r, c["h_over_a"]], v[r, c["steps34"]],
+        v[r, c["cpu34_s"]], pct(v[r, c["e_volume29"]]), pct(v[r, c["e_gi29"]]), pct(v[r, c["e_gix29"]]),
+        pct(v[r, c["e_fold29"]]), pct(v[r, c["e_b6_29"]]), pct(v[r, c["e_volume34"]]), pct(v[r, c["e_gi34"]]),
+        pct(v[r, c["e_gix34"]]), pct(v[r, c["e_fold34"]]), pct(v[r, c["e_b6_34"]]), v[r, c["fold34"]]
+  }
+  print "\n### Cheapest run within 5% of the reference (both 29 and 34 GW)\n"
+  print "| Hi (mm) | measure | cheapest run | H/a | CPU s | reference | reference CPU s |"
+  print "|---:|---|---|---:|---:|---|---:|"
+  split("volume gi gix fold b6", ms, " ")
+  for (k = 1; k <= nh; k++) for (m = 1; m <= 5; m++) {
+    h = his[k]; best = 0; ref = 0
+    e29 = c["e_" ms[m] (ms[m] == "b6" ? "_29" : "29")]; e34 = c["e_" ms[m] (ms[m] == "b6" ? "_34" : "34")]
+    for (r = 1; r <= n; r++) if (v[r, c["hi_mm"]] == h) {
+      if (v[r, c["case"]] == v[r, c["ref"]]) ref = r
+      if (v[r, c["case"]] != v[r, c["ref"]] && v[r, e29] != "" && v[r, e29] <= 0.05 && v[r, e34] <= 0.05 &&
+          (best == 0 || v[r, c["cpu34_s"]] < v[best, c["cpu34_s"]])) best = r
+    }
+    printf "| %s | %s | %s | %s | %s | %s | %.1f |\n", h, ms[m], best ? v[best, c["case"]] : "none (only the reference)",
+      best ? sprintf("%.2f", v[best, c["h_over_a"]]) : "-", best ? sprintf("%.1f", v[best, c["cpu34_s"]]) : "-",
+      v[ref, c["case"]], v[ref, c["cpu34_s"]]
+  }
+}' "$1"
