@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <exception>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -82,14 +83,23 @@ Factor factor_at(const SparseMatrixd& L, const SparseMatrixd& B, double sigma) {
 }
 
 // Factors at sigma; nudges sigma upwards while L - sigma B is (nearly)
-// singular, i.e. sigma sits on an eigenvalue.
+// singular. An unpivoted LDL^T of an indefinite matrix can also meet a tiny
+// pivot away from any eigenvalue (a nearly singular leading block), so the
+// nudges grow geometrically up to a tenth of the Weyl spacing `scale`: the
+// slicing only needs a shift near its target, not at it.
 Factor factor_near(const SparseMatrixd& L, const SparseMatrixd& B, double sigma, double scale) {
-  for (int attempt = 0; attempt < 8; ++attempt) {
+  std::string why;
+  double step = scale * 1e-7;
+  const double sigma0 = sigma;
+  for (int attempt = 0; attempt < 12; ++attempt) {
     Factor f = factor_at(L, B, sigma);
     if (!f.singular) return f;
-    sigma += scale * 1e-7 * (attempt + 1);
+    why = f.ldlt->failure();
+    sigma += step;
+    step *= 4;
   }
-  throw Error("LDL^T factorisation of L - sigma B failed near sigma = " + num(sigma) +
+  throw Error("LDL^T factorisation of L - sigma B failed at 12 shifts from sigma = " + num(sigma0) +
+              " to " + num(sigma) + " (1/mm^2): " + why +
               " (singular or not positive semi-definite L, or B not positive definite)");
 }
 
@@ -498,9 +508,20 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
     factors.resize(K);
     std::vector<char> fresh(K, 1);
     for (int iter = 0;; ++iter) {
+      // An exception must not leave the parallel region (std::terminate):
+      // keep the first by slice index, rethrow after it.
+      std::vector<std::exception_ptr> failed(K);
 #pragma omp parallel for schedule(dynamic, 1)
-      for (int k = 0; k < K; ++k)
-        if (fresh[k]) factors[k] = factor_near(L, B, sigma[k], lambda_unit);
+      for (int k = 0; k < K; ++k) {
+        if (!fresh[k]) continue;
+        try {
+          factors[k] = factor_near(L, B, sigma[k], lambda_unit);
+        } catch (...) {
+          failed[k] = std::current_exception();
+        }
+      }
+      for (auto& e : failed)
+        if (e) std::rethrow_exception(e);
       bool ok = true;
       for (int k = 0; k < K; ++k)
         if (fresh[k]) table.add(factors[k].sigma, factors[k].below);

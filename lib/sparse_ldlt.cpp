@@ -3,6 +3,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "error.hpp"
 
@@ -19,6 +20,7 @@ using EigenLDLT = Eigen::SimplicialLDLT<SparseMatrixd, Eigen::Lower, Eigen::AMDO
 
 struct SparseLDLT::Impl {
   int n = 0, negative = 0;
+  std::string failure;
   std::unique_ptr<EigenLDLT> eig;
 #if FOLDKIT_CHOLMOD
   cholmod_common common;
@@ -58,6 +60,7 @@ bool SparseLDLT::factor(const SparseMatrixd& A) {
   Impl& m = *impl_;
   m.n = static_cast<int>(A.rows());
   m.negative = 0;
+  m.failure.clear();
   double dmax = 0, dmin = INFINITY;
   auto pivot = [&](double d) {
     if (d < 0) ++m.negative;
@@ -86,8 +89,11 @@ bool SparseLDLT::factor(const SparseMatrixd& A) {
   if (!m.factor)
     throw Error("CHOLMOD analysis failed (status " + std::to_string(m.common.status) + ")");
   if (!cholmod_factorize(&S, m.factor, &m.common) || m.common.status != CHOLMOD_OK ||
-      m.factor->minor < m.factor->n)
+      m.factor->minor < m.factor->n) {
+    m.failure = "CHOLMOD status " + std::to_string(m.common.status) + ", breakdown at column " +
+                std::to_string(m.factor->minor) + " of " + std::to_string(m.n);
     return false;
+  }
   // Simplicial LDL^T: D sits at the head of each column of L.
   const int* p = static_cast<const int*>(m.factor->p);
   const double* x = static_cast<const double*>(m.factor->x);
@@ -95,11 +101,24 @@ bool SparseLDLT::factor(const SparseMatrixd& A) {
 #else
   m.eig = std::make_unique<EigenLDLT>();
   m.eig->compute(A);
-  if (m.eig->info() != Eigen::Success) return false;
+  if (m.eig->info() != Eigen::Success) {
+    m.failure = "Eigen SimplicialLDLT failed";
+    return false;
+  }
   const Eigen::VectorXd& D = m.eig->vectorD();
   for (Eigen::Index i = 0; i < D.size(); ++i) pivot(D[i]);
 #endif
-  return std::isfinite(dmax) && dmin > 1e-13 * dmax;
+  if (std::isfinite(dmax) && dmin > 1e-13 * dmax) return true;
+  char b[160];
+  std::snprintf(b, sizeof b,
+                "smallest |pivot| %.3g, largest %.3g (ratio below 1e-13 or not finite)", dmin,
+                dmax);
+  m.failure = b;
+  return false;
+}
+
+const std::string& SparseLDLT::failure() const {
+  return impl_->failure;
 }
 
 int SparseLDLT::negative_pivots() const {

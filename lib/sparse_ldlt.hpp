@@ -6,6 +6,7 @@
 // Eigen's on surface Laplacians), otherwise Eigen's SimplicialLDLT.
 #pragma once
 #include <memory>
+#include <string>
 
 #include "laplace_beltrami.hpp"
 
@@ -25,6 +26,9 @@ class SparseLDLT {
   // Number of negative pivots = number of negative eigenvalues of A
   // (Sylvester's law of inertia).
   int negative_pivots() const;
+  // Why the last factor() returned false (empty after a success), e.g.
+  // "smallest |pivot| 3e-15 of the largest 1.2" or the CHOLMOD status.
+  const std::string& failure() const;
   // x = A^-1 b; b and x hold n values and must not overlap. Not reentrant:
   // one caller at a time per object.
   void solve(const double* b, double* x) const;
