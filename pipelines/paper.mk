@@ -72,7 +72,7 @@ vol_tall  := $(vol_wang:%-wang.vtu=%-tallinen.vtu)
 morpho    := $(foreach h,$(HI),$(foreach g,$(filter $(MORPHO_GA),$(GA)),$(W)/Hi$(h)/GA$(g)/lateral.png))
 
 all: $(R)/table.csv $(R)/folding_power.md $(R)/volume_fit.json $(R)/morphology.png $(R)/runtimes.csv \
-     $(R)/gi.png $(R)/b6_power.png $(R)/folding_power.png
+     $(R)/gi.png $(R)/b6_power.png $(R)/folding_power.png $(R)/summary.json
 	@cat $(R)/folding_power.md
 
 $(R)/table.csv $(R)/folding_power.md &: $(measures) $(BIN)/study-table
@@ -101,5 +101,9 @@ $(R)/runtimes.csv: $(foreach d,$(dirs),$(d)/state.vtu)
 	@mkdir -p $(R)
 	@{ echo "Hi_mm,GA,seconds"; for h in $(HI); do for g in $(GA); do \
 	   echo "$$h,$$g,$$(tail -n1 $(W)/Hi$$h/GA$$g/seconds.txt)"; done; done; } > $@.tmp && mv $@.tmp $@
+
+$(R)/summary.json: $(R)/table.csv $(R)/runtimes.csv $(R)/volume_fit.json pipelines/paper/summary.sh
+	@pipelines/paper/summary.sh $(R)/table.csv $(R)/runtimes.csv $(R)/volume_fit.json \
+	  "$(foreach h,$(HI),$(h):$(call spacing,$(h)))" > $@.tmp && mv $@.tmp $@
 
 .PHONY: all
