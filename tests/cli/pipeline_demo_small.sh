@@ -7,7 +7,7 @@ root=$(cd "${BASH_SOURCE%/*}/../.." && pwd)
 run() {  # run WORKDIR RESULTS [extra make args]
   local w=$1 r=$2; shift 2
   make --no-print-directory -C "$root" -f pipelines/demo.mk BIN="$BIN" W="$PWD/$w" R="$PWD/$r" \
-    GA="22 22.5 23" PICTURES="22 23" SPANGY_OPTS="--eigenpairs 120" \
+    GA="${GA_LIST:-22 22.5 23}" PICTURES="22 23" SPANGY_OPTS="--eigenpairs 120" \
     PREP_OPTS="--surface-spacing 0.12 --interior-spacing 0.3" GROW_OPTS="--threads 1" "$@"
 }
 run w1 r1 > make1.log 2>&1 || { cat make1.log; fail "demo pipeline failed"; }
@@ -29,6 +29,14 @@ grep -q '"volume_fit"' r1/volume_fit.json || fail "volume_fit.json lacks volume_
 # A second make does nothing (only the phony 'all' prints the table).
 run w1 r1 -n > again.txt 2>&1
 if grep -E "$BIN/" again.txt; then fail "second make would run tools again"; fi
+
+# A longer GA list on a finished run builds just the new state and the
+# tables (with all targets secondary, make once skipped the missing files).
+GA_LIST="22 22.5 23 23.5" run w1 r1 > extend.log 2>&1 || { cat extend.log; fail "extended pipeline failed"; }
+[ -s w1/state-GA23.5.vtu ] || fail "a longer GA list did not grow the new state"
+grep -q "grow 22 -> 22.5" extend.log && fail "a longer GA list re-ran an existing segment"
+grep -q "^23.5\b\|,23.5," r1/table.csv || fail "table.csv lacks the new state"
+GA_LIST="22 22.5 23" run w1 r1 > shorten.log 2>&1 || { cat shorten.log; fail "make back to the short list failed"; }
 
 # Interrupted during grow, then resumed: same final bytes.
 # The tiny grow lasts a fraction of a second, so the kill can miss it on a
