@@ -108,11 +108,19 @@ bool SparseLDLT::factor(const SparseMatrixd& A) {
   const Eigen::VectorXd& D = m.eig->vectorD();
   for (Eigen::Index i = 0; i < D.size(); ++i) pivot(D[i]);
 #endif
-  if (std::isfinite(dmax) && dmin > 1e-13 * dmax) return true;
-  char b[160];
+  // Unpivoted LDL^T of an indefinite matrix: a nearly singular leading block
+  // makes later pivots grow; the computed inertia and solves are then
+  // untrustworthy. Healthy shifts of cotangent Laplacians show pivot growth
+  // (largest |pivot| over largest |A_jj|) of 1e2..5e3; a shift nudged off a
+  // breakdown showed 2.5e5 and 1.9e6.
+  const double amax = A.diagonal().cwiseAbs().maxCoeff();
+  const double growth = amax > 0 ? dmax / amax : INFINITY;
+  if (std::isfinite(dmax) && dmin > 1e-13 * dmax && growth < 1e5) return true;
+  char b[200];
   std::snprintf(b, sizeof b,
-                "smallest |pivot| %.3g, largest %.3g (ratio below 1e-13 or not finite)", dmin,
-                dmax);
+                "smallest |pivot| %.3g, largest %.3g, growth %.3g over the largest diagonal "
+                "entry (limits: ratio 1e-13, growth 1e5)",
+                dmin, dmax, growth);
   m.failure = b;
   return false;
 }

@@ -20,8 +20,9 @@ class SparseLDLT {
   SparseLDLT& operator=(SparseLDLT&&) noexcept;
 
   // Factors A (#n by #n, both triangles stored). Returns false when the
-  // factorisation breaks down or a pivot is below 1e-13 times the largest
-  // (A is singular or nearly so).
+  // factorisation breaks down, a pivot is below 1e-13 times the largest (A is
+  // singular or nearly so), or the largest pivot exceeds 1e5 times the largest
+  // diagonal entry of A (pivot growth: inertia and solves untrustworthy).
   bool factor(const SparseMatrixd& A);
   // Number of negative pivots = number of negative eigenvalues of A
   // (Sylvester's law of inertia).
