@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -19,17 +20,24 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P3 = K::Point_3;
 
-// True when some four of the points span a tetrahedron (exact predicates).
-bool spans_3d(const std::vector<P3>& p) {
+// Dimension of the affine hull of the points (exact predicates): 0 all
+// identical, 1 collinear, 2 coplanar, 3 some four span a tetrahedron.
+int affine_dimension(const std::vector<P3>& p) {
   std::size_t i1 = 1;
   while (i1 < p.size() && p[i1] == p[0]) ++i1;
-  if (i1 == p.size()) return false;
+  if (i1 >= p.size()) return 0;
   std::size_t i2 = i1 + 1;
   while (i2 < p.size() && CGAL::collinear(p[0], p[i1], p[i2])) ++i2;
-  if (i2 >= p.size()) return false;
+  if (i2 >= p.size()) return 1;
   for (std::size_t i3 = i2 + 1; i3 < p.size(); ++i3)
-    if (CGAL::orientation(p[0], p[i1], p[i2], p[i3]) != CGAL::COPLANAR) return true;
-  return false;
+    if (CGAL::orientation(p[0], p[i1], p[i2], p[i3]) != CGAL::COPLANAR) return 3;
+  return 2;
+}
+
+std::string g17(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
 }
 }  // namespace
 
@@ -44,9 +52,17 @@ ConvexHullArea convex_hull_area(const Points& points) {
       throw Error("convex hull: point " + std::to_string(i) + " is not finite");
     p.emplace_back(points(i, 0), points(i, 1), points(i, 2));
   }
-  if (!spans_3d(p))
+  const int dim = affine_dimension(p);
+  if (dim == 0)
+    throw Error("convex hull of " + std::to_string(n) + " points is degenerate: all points " +
+                "coincide (at (" + g17(points(0, 0)) + ", " + g17(points(0, 1)) + ", " +
+                g17(points(0, 2)) + ")), the hull has no area");
+  if (dim == 1)
     throw Error("convex hull of " + std::to_string(n) +
-                " points is degenerate: all points are coplanar (or collinear)");
+                " points is degenerate: all points are collinear, the hull has no area");
+  if (dim == 2)
+    throw Error("convex hull of " + std::to_string(n) +
+                " points is degenerate: all points are coplanar, the hull is flat (no interior)");
   CGAL::Surface_mesh<P3> hull;
   CGAL::convex_hull_3(p.begin(), p.end(), hull);
   ConvexHullArea r;
@@ -78,8 +94,12 @@ ConvexHullArea convex_hull_area(const Points& points) {
   std::sort(areas.begin(), areas.end());
   for (double a : areas) r.area += a;
   r.hull_vertices = static_cast<long long>(hull.number_of_vertices());
+  // With exact predicates a hull that spans 3D has a positive area; zero or
+  // infinity here means the squared lengths underflowed or overflowed.
   if (!(r.area > 0) || !std::isfinite(r.area))
-    throw Error("convex hull area is " + std::to_string(r.area) + " (degenerate point set)");
+    throw Error("convex hull area is " + g17(r.area) +
+                " although the points span 3D: coordinates too small or too large for double "
+                "precision areas (rescale the points)");
   return r;
 }
 

@@ -12,9 +12,10 @@ struct ConvexHullArea {
 };
 
 // points  #V x 3 positions (any length unit L), all finite.
-// Throws Error for fewer than 4 points, for points that are all coplanar
-// (the hull has no interior: a GI would be meaningless), and for a zero or
-// non-finite hull area. Duplicated points are allowed.
+// Throws Error for fewer than 4 points, for points that all coincide, are
+// collinear or coplanar (each named: the hull has no interior, a GI would be
+// meaningless), and for a zero or non-finite hull area (underflow or
+// overflow of the squared lengths). Duplicated points are allowed.
 ConvexHullArea convex_hull_area(const Points& points);
 
 }  // namespace foldkit

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <sstream>
 #include <vector>
@@ -29,11 +31,45 @@ struct UnionFind {
   }
 };
 
+std::string point(const Points& V, int i) {
+  char b[96];
+  std::snprintf(b, sizeof b, "(%.9g, %.9g, %.9g)", V(i, 0), V(i, 1), V(i, 2));
+  return b;
+}
+
 std::string list(const std::vector<std::string>& items, std::size_t total) {
   std::ostringstream s;
   for (std::size_t i = 0; i < items.size(); ++i) s << (i ? ", " : "") << items[i];
   if (total > items.size()) s << ", ...";
   return s.str();
+}
+
+// Boundary vertices that nearly coincide (within 1e-6 of the bounding box
+// diagonal): copies of one point that differ by rounding (e.g. after a
+// float conversion), which make a closed surface look cut open. "" if none.
+std::string near_copies(const Points& V, std::vector<int> rim) {
+  std::sort(rim.begin(), rim.end());
+  rim.erase(std::unique(rim.begin(), rim.end()), rim.end());
+  if (rim.size() < 2) return "";
+  const double tol = 1e-6 * (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+  std::sort(rim.begin(), rim.end(), [&](int a, int b) { return V(a, 0) < V(b, 0); });
+  std::size_t count = 0;
+  int a0 = -1, b0 = -1;
+  std::vector<char> near(rim.size(), 0);
+  for (std::size_t i = 0; i < rim.size(); ++i)
+    for (std::size_t j = i + 1; j < rim.size() && V(rim[j], 0) - V(rim[i], 0) <= tol; ++j)
+      if ((V.row(rim[i]) - V.row(rim[j])).norm() <= tol) {
+        if (a0 < 0) a0 = std::min(rim[i], rim[j]), b0 = std::max(rim[i], rim[j]);
+        count += !near[i] + !near[j];
+        near[i] = near[j] = 1;
+      }
+  if (!count) return "";
+  char d[32];
+  std::snprintf(d, sizeof d, "%.3g", (V.row(a0) - V.row(b0)).norm());
+  return "; " + std::to_string(count) +
+         " boundary vertices lie within 1e-6 of the mesh size of another boundary vertex (e.g. " +
+         std::to_string(a0) + " and " + std::to_string(b0) + " at " + point(V, a0) + ", distance " +
+         d + "): nearly coincident copies of one point, merge them";
 }
 
 }  // namespace
@@ -72,7 +108,14 @@ void surface_check(const Points& V, const Tris& F) {
                   " degenerate (zero-area) triangle(s): " + list(bad, count));
   }
 
-  // Duplicate vertices: identical coordinates.
+  std::vector<char> used(static_cast<std::size_t>(n), 0);
+  for (Eigen::Index f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) used[F(f, k)] = 1;
+
+  // Coincident vertices (identical coordinates): copy[i] = the first used
+  // vertex (in index order) at the position of vertex i, -1 when that is i
+  // itself or there is none.
+  std::vector<int> copy(static_cast<std::size_t>(n), -1);
   {
     std::vector<int> order(static_cast<std::size_t>(n));
     std::iota(order.begin(), order.end(), 0);
@@ -82,34 +125,62 @@ void surface_check(const Points& V, const Tris& F) {
       return a < b;
     };
     std::sort(order.begin(), order.end(), less);
-    std::vector<std::string> bad;
-    std::size_t count = 0;
-    for (int i = 1; i < n; ++i) {
-      int a = order[i - 1], b = order[i];
-      if (V(a, 0) == V(b, 0) && V(a, 1) == V(b, 1) && V(a, 2) == V(b, 2)) {
-        if (bad.size() < 5) bad.push_back(std::to_string(a) + "=" + std::to_string(b));
-        ++count;
-      }
+    auto same = [&](int a, int b) {
+      return V(a, 0) == V(b, 0) && V(a, 1) == V(b, 1) && V(a, 2) == V(b, 2);
+    };
+    for (int i = 0; i < n;) {
+      int j = i + 1;
+      while (j < n && same(order[i], order[j])) ++j;
+      int first = -1;
+      for (int k = i; k < j && first < 0; ++k)
+        if (used[order[k]]) first = order[k];
+      if (j - i > 1 && first >= 0)
+        for (int k = i; k < j; ++k)
+          if (order[k] != first) copy[order[k]] = first;
+      i = j;
     }
-    if (count)
-      throw Error(std::to_string(count) +
-                  " duplicate vertex pair(s) (identical coordinates): " + list(bad, count));
   }
 
-  // Unused vertices.
+  // Duplicate vertices among those the triangles use: triangles that use
+  // separate copies of one point (STL-like triangle soups, meshes written per
+  // face) are not connected to each other, so the surface would look open.
   {
-    std::vector<char> used(static_cast<std::size_t>(n), 0);
-    for (Eigen::Index f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) used[F(f, k)] = 1;
+    std::vector<std::string> bad;
+    std::size_t count = 0;
+    int first = -1;
+    for (int i = 0; i < n; ++i)
+      if (used[i] && copy[i] >= 0) {
+        if (first < 0) first = i;
+        if (bad.size() < 5) bad.push_back(std::to_string(copy[i]) + "=" + std::to_string(i));
+        ++count;
+      }
+    if (count)
+      throw Error("duplicate vertices: " + std::to_string(count) +
+                  " vertex(es) coincide with others (identical coordinates), e.g. vertices " +
+                  std::to_string(copy[first]) + " and " + std::to_string(first) + " at " +
+                  point(V, first) + " (pairs " + list(bad, count) +
+                  "): triangles use separate copies of one point, so they are not connected; "
+                  "merge coincident vertices");
+  }
+
+  // Unused vertices. Not dropped: per-vertex data (spangy's --vertex-out and
+  // --curvature) follow the input's vertex numbering, and a vertex without
+  // triangles has no area, so the mass matrix would be singular.
+  {
     std::vector<std::string> bad;
     std::size_t count = 0;
     for (int i = 0; i < n; ++i)
       if (!used[i]) {
-        if (bad.size() < 5) bad.push_back(std::to_string(i));
+        if (bad.size() < 5)
+          bad.push_back(std::to_string(i) + (copy[i] >= 0
+                                                 ? " (a copy of vertex " + std::to_string(copy[i]) +
+                                                       " at " + point(V, i) + ")"
+                                                 : ""));
         ++count;
       }
     if (count)
-      throw Error(std::to_string(count) + " vertex(es) used by no triangle: " + list(bad, count));
+      throw Error(std::to_string(count) + " vertex(es) used by no triangle: " + list(bad, count) +
+                  "; remove unreferenced vertices");
   }
 
   // Edges: (min, max, triangle), sorted.
@@ -123,6 +194,7 @@ void surface_check(const Points& V, const Tris& F) {
   std::sort(edges.begin(), edges.end());
   std::vector<std::string> boundary, nonmanifold;
   std::size_t nboundary = 0, nnonmanifold = 0;
+  std::vector<int> rim;  // vertices of boundary edges
   UnionFind faces(static_cast<int>(nf));
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
@@ -131,6 +203,8 @@ void surface_check(const Points& V, const Tris& F) {
     if (j - i == 1) {
       if (boundary.size() < 5) boundary.push_back(name);
       ++nboundary;
+      rim.push_back(edges[i][0]);
+      rim.push_back(edges[i][1]);
     } else if (j - i > 2) {
       if (nonmanifold.size() < 5)
         nonmanifold.push_back(name + " (" + std::to_string(j - i) + " triangles)");
@@ -144,7 +218,8 @@ void surface_check(const Points& V, const Tris& F) {
                 " edge(s) shared by more than two triangles: " + list(nonmanifold, nnonmanifold));
   if (nboundary)
     throw Error("surface is not closed: " + std::to_string(nboundary) +
-                " boundary edge(s) (used by one triangle): " + list(boundary, nboundary));
+                " boundary edge(s) (used by one triangle): " + list(boundary, nboundary) +
+                near_copies(V, rim));
 
   // Components (through shared edges).
   {

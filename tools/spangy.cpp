@@ -1,12 +1,14 @@
 // spangy: spectral analysis of gyrification (Germanaud et al. 2012) of a
 // closed surface, as slam does it (DESIGN section 5, issue 5). Thin adapter:
 // lib/surface_check, mean_curvature, zscore_clip, laplace_beltrami,
-// eigen_solve, spectrum_bands, eigenpairs_file.
+// eigen_solve, spectrum_bands, eigenpairs_file, spangy_memory.
 // GCC 12 false positive inside Eigen AVX-512 GEMM kernels.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -17,12 +19,13 @@
 #include "eigenpairs_file.hpp"
 #include "error.hpp"
 #include "laplace_beltrami.hpp"
-#include "surface_measures.hpp"
 #include "mean_curvature.hpp"
 #include "mesh_io.hpp"
 #include "progress.hpp"
+#include "spangy_memory.hpp"
 #include "spectrum_bands.hpp"
 #include "surface_check.hpp"
+#include "surface_measures.hpp"
 #include "zscore_clip.hpp"
 
 namespace foldkit::cli {
@@ -36,7 +39,38 @@ struct Options {
   bool no_clip = false;
   int max_iterations = 3000;
   int slice = 0;
+  double max_memory_gib = 0;
+  bool allow_pinched = false;
 } opt;
+
+// Default --max-memory-gib: this fraction of the physical memory, leaving
+// room for the system and other jobs.
+constexpr double kMemoryFraction = 0.8;
+
+// Pinched surfaces (issue 7). lambda_1 A / (8 pi) is at most 1 on every
+// closed genus-0 surface, with equality for the round sphere only (Hersch
+// 1970); measured on brain surfaces: 0.56-0.58 for the adult cortices lh.gii
+// and slam_example_mesh, 0.65-0.89 for fetal brains and hemispheres (22 GW
+// default brain, BrainGrowth meshes). A thin neck between two lobes gives a
+// first eigenfunction that is +-1 on the lobes and changes sign in the neck:
+// lambda_1 falls with the neck's conductance (0.17 for a neck of 0.2 lobe
+// radii, 0.07 for 0.05) while lambda_2 stays a lobe mode, so lambda_2 /
+// lambda_1 is large (11 and 28; at most 2.2 on the brains, 1 on a sphere).
+// An elongated convex shape also has a small ratio (0.34 for a spheroid of
+// aspect 4, 0.17 for 8) but its low modes are string modes with
+// lambda_2 / lambda_1 < 4, and its bands are what the shape has. Pinched:
+// the ratio below kPinchRatio with the first mode isolated (lambda_2 >
+// kPinchGap lambda_1: band B1 = [l1, 4 l1] then holds the neck mode alone),
+// or the ratio below kPinchRatioAlone whatever the gap (a chain of lobes has
+// several neck modes; such a needle-thin shape is no cortex either).
+constexpr double kPinchRatio = 0.25, kPinchGap = 5.0, kPinchRatioAlone = 0.05;
+
+std::string g3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) {
@@ -62,7 +96,12 @@ ToolSpec spec() {
           "([longest, shortest] = 2 pi / sqrt(lambda) per band, null for B0), band_power (B0 "
           "first), relative_power (band / sum of bands 1..), folding_power, parcels "
           "(connected regions per dominant band label), sum_c2 and integral_h2 (their "
-          "agreement shows how much of H the N eigenpairs hold), timings_s.\n\n"
+          "agreement shows how much of H the N eigenpairs hold), timings_s, memory_estimate_gib "
+          "(estimated peak memory of the run for this --threads).\n\n"
+          "Refused (exit 1) before the eigen-solve: runs whose estimated memory exceeds "
+          "--max-memory-gib, and pinched surfaces (nearly disconnected lobes, whose lambda_1 is a "
+          "neck mode: lambda_1 A / (8 pi) below 0.25 with lambda_2 / lambda_1 above 5, or below "
+          "0.05) unless --allow-pinched.\n\n"
           "--vertex-out writes the surface with point data mean_curvature, dominant_band "
           "(Int32, +k on H > 0, -k on H <= 0) and band_0, band_1, ... (band syntheses of H)."};
 }
@@ -91,6 +130,18 @@ void usage(CLI::App& app) {
                  "eigenpairs per spectrum slice (Lanczos run); 0 = automatic")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  const double phys = physical_memory_bytes();
+  opt.max_memory_gib =
+      phys > 0 ? kMemoryFraction * phys / kGiB : std::numeric_limits<double>::infinity();
+  app.add_option("--max-memory-gib", opt.max_memory_gib,
+                 "refuse runs whose estimated peak memory (eigenvectors, LDL^T factors, Lanczos "
+                 "work of the --threads workers, matrices) exceeds this, GiB; default 80% of the "
+                 "physical memory")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("--allow-pinched", opt.allow_pinched,
+               "analyse a pinched surface (nearly disconnected lobes: lambda_1 is a neck mode) "
+               "with a warning instead of refusing it");
 }
 
 void run() {
@@ -141,16 +192,68 @@ void run() {
   const double area = total_area(m.points, F);
   const double t_asm = since(t);
 
+  // Memory: refuse before the eigen-solve what cannot fit.
+  SpangyMemoryInput mi;
+  mi.vertices = n;
+  mi.matrix_nonzeros = L.nonZeros();
+  mi.eigenpairs = N;
+  mi.slice_eigenpairs = opt.slice;
+  mi.workers = threads();
+  if (opt.eigen_in.empty()) {
+    mi.factor_nonzeros = with_context(src, [&] { return ldlt_factor_nonzeros(L); });
+  } else {
+    // The file's own eigenpair count (header 32 bytes, N values, #V N
+    // vectors, 8-byte checksum); read_eigenpairs checks the file itself.
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(opt.eigen_in, ec);
+    if (!ec && bytes > 40)
+      mi.eigenpairs = static_cast<int>((bytes - 40) / (8 * (static_cast<std::uintmax_t>(n) + 1)));
+    mi.solve = false;
+  }
+  const SpangyMemory mem = spangy_memory(mi);
+  info("memory estimate: about " + g3(mem.total / kGiB) + " GiB (eigenvectors " +
+       g3(mem.eigenvectors / kGiB) + ", LDL^T factors " + g3(mem.factors / kGiB) + " for " +
+       std::to_string(mem.slices) + " slices, Lanczos work " + g3(mem.lanczos / kGiB) +
+       "), limit " + g3(opt.max_memory_gib) + " GiB");
+  if (mem.total > opt.max_memory_gib * kGiB)
+    throw Error(src + ": N = " + std::to_string(mi.eigenpairs) + " eigenpairs on " +
+                std::to_string(n) + " vertices need about " + g3(mem.total / kGiB) +
+                " GiB (estimate), above the limit " + g3(opt.max_memory_gib) +
+                " GiB (--max-memory-gib); lower --eigenpairs" +
+                (mi.workers > 1 && mi.solve ? " or --threads" : "") + ", or coarsen the mesh");
+
   // Eigenpairs.
   t = Clock::now();
   EigenPairs e;
   const std::uint64_t sum = mesh_checksum(m.points, F);
+  // Pinched surfaces: refused before the expensive solve (see kPinchRatio).
+  auto check_pinch = [&](double l1, double l2, const std::string& from) {
+    const double ratio = l1 * area / (8 * M_PI), gap = l2 / l1;
+    info("lambda_1 area / (8 pi) = " + g3(ratio) + ", lambda_2 / lambda_1 = " + g3(gap) + from);
+    if (!(ratio < kPinchRatioAlone || (ratio < kPinchRatio && gap > kPinchGap))) return;
+    const std::string what =
+        src + ": the surface is pinched (nearly disconnected, e.g. lobes joined by a thin neck): " +
+        "lambda_1 area / (8 pi) = " + g3(ratio) + " (1 for a sphere, at most 1 for any closed " +
+        "surface of genus 0, 0.56-0.89 on brain surfaces) and lambda_2 / lambda_1 = " + g3(gap) +
+        " (at most 2.2 on brain surfaces): lambda_1 is the neck mode, and the bands, which " +
+        "start at lambda_1 (B1 = [l1, 4 l1], ...), hold other wavelengths than on an unpinched " +
+        "surface of this size";
+    if (!opt.allow_pinched)
+      throw Error(what + "; check the mesh (a thin bridge or two lobes touching), or pass " +
+                  "--allow-pinched to analyse it as it is");
+    warn(what + " (--allow-pinched)");
+  };
   if (!opt.eigen_in.empty()) {
     read_eigenpairs(opt.eigen_in, n, sum, e.values, e.vectors);
     if (e.values.size() != N)
       warn(opt.eigen_in + " holds " + std::to_string(e.values.size()) +
            " eigenpairs; using them (not --eigenpairs " + std::to_string(N) + ")");
+    if (e.values.size() >= 3) check_pinch(e.values[1], e.values[2], " (" + opt.eigen_in + ")");
   } else {
+    // Three eigenpairs first (one factorisation, a short Lanczos run).
+    const EigenPairs low =
+        with_context(src + ": pinch check", [&] { return eigen_solve(L, B, std::min(3, n - 1)); });
+    if (low.values.size() >= 3) check_pinch(low.values[1], low.values[2], "");
     EigenSolveOptions o;
     o.max_iterations = opt.max_iterations;
     o.slice_eigenpairs = opt.slice;
@@ -229,6 +332,8 @@ void run() {
     j["eigen_solver"] = {{"slices", e.stats.slices},
                          {"operator_applies", e.stats.operator_applies},
                          {"restarts", e.stats.restarts}};
+  // Depends on --threads (workers): like timings_s, not part of the result.
+  j["memory_estimate_gib"] = mem.total / kGiB;
   for (double v : power)
     if (!std::isfinite(v)) throw Error(src + ": a band power is not finite");
   if (!std::isfinite(sum_c2) || !std::isfinite(int_h2))

@@ -1,0 +1,81 @@
+// spangy's memory model (lib/spangy_memory): factor sizes from a symbolic
+// analysis against counts known in closed form, and the structure of the
+// estimate. The estimate against a measured peak RSS is checked in
+// tests/cli/spangy_failures.sh.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "spangy_memory.hpp"
+
+using namespace foldkit;
+
+namespace {
+
+SparseMatrixd from_pattern(int n, const std::vector<std::pair<int, int>>& edges) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i) t.emplace_back(i, i, 4.0);
+  for (auto [a, b] : edges) {
+    t.emplace_back(a, b, -1.0);
+    t.emplace_back(b, a, -1.0);
+  }
+  SparseMatrixd A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+}  // namespace
+
+TEST(LdltFactorNonzeros, ClosedForms) {
+  const int n = 50;
+  // Path (tridiagonal): no fill in any elimination order AMD picks for it,
+  // L holds the diagonal and one subdiagonal entry per column but the last.
+  std::vector<std::pair<int, int>> path;
+  for (int i = 0; i + 1 < n; ++i) path.emplace_back(i, i + 1);
+  EXPECT_EQ(ldlt_factor_nonzeros(from_pattern(n, path)), 2 * n - 1);
+  // Star: the hub eliminated last (minimum degree) gives no fill: 2n - 1;
+  // eliminated first it would fill the whole matrix.
+  std::vector<std::pair<int, int>> star;
+  for (int i = 1; i < n; ++i) star.emplace_back(0, i);
+  EXPECT_EQ(ldlt_factor_nonzeros(from_pattern(n, star)), 2 * n - 1);
+  // Dense: n (n + 1) / 2 whatever the order.
+  std::vector<std::pair<int, int>> all;
+  for (int i = 0; i < 12; ++i)
+    for (int j = i + 1; j < 12; ++j) all.emplace_back(i, j);
+  EXPECT_EQ(ldlt_factor_nonzeros(from_pattern(12, all)), 12 * 13 / 2);
+}
+
+TEST(SpangyMemory, Structure) {
+  SpangyMemoryInput in;
+  in.vertices = 40962;
+  in.matrix_nonzeros = 7 * 40962;
+  in.factor_nonzeros = 58 * 40962;
+  in.eigenpairs = 1500;
+  in.workers = 1;
+  const SpangyMemory one = spangy_memory(in);
+  EXPECT_DOUBLE_EQ(one.eigenvectors, 8.0 * 1500 * 40962);
+  EXPECT_EQ(one.slices, 15);  // 100 eigenpairs a slice above 8000 vertices
+  // The results block holds every eigenvector at least once.
+  EXPECT_GE(one.results, one.eigenvectors);
+  EXPECT_LE(one.results, 1.5 * one.eigenvectors);
+  EXPECT_GE(one.total, one.matrices + one.factors + 2 * one.results);
+  // More workers: more Lanczos bases at once, never more than slices.
+  in.workers = 4;
+  const SpangyMemory four = spangy_memory(in);
+  EXPECT_DOUBLE_EQ(four.lanczos, 4 * one.lanczos);
+  in.workers = 100;
+  EXPECT_DOUBLE_EQ(spangy_memory(in).lanczos, 15 * one.lanczos);
+  // Eigenpairs from a file: the matrices and the eigenvectors only.
+  in.solve = false;
+  const SpangyMemory file = spangy_memory(in);
+  EXPECT_DOUBLE_EQ(file.total, file.matrices + file.eigenvectors);
+  EXPECT_EQ(file.factors, 0);
+  // One slice (N <= 1.5 x 100): one factor, one run of N pairs.
+  in.solve = true;
+  in.eigenpairs = 100;
+  const SpangyMemory small = spangy_memory(in);
+  EXPECT_EQ(small.slices, 1);
+  EXPECT_DOUBLE_EQ(small.results, 8.0 * 100 * 40963);
+  // Physical memory is known on Linux.
+  EXPECT_GT(physical_memory_bytes(), 1e8);
+}
