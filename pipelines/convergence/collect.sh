@@ -5,11 +5,14 @@
 # Columns: family (spacing, dt-scale or density: the varied parameter), the
 # settings, H/a (initial cortical thickness over the model mesh spacing), cost,
 # measures at 29 and 34 GW, errors e_<measure>_<ga> = |x - x_ref| / |x_ref|
-# (gix = GI - 1, the excess area, a stricter view of GI).
+# (gix = GI - 1, the excess area, a stricter view of GI). Folding power is
+# B4 + B5 + B6 with a band that N = 1500 eigenpairs do not reach counted 0.
 # Usage: collect.sh RUN.json...
 set -euo pipefail
 jq -s -r '
-  def fold: .folding_power;
+  # A band the N eigenpairs do not reach (null) holds no computed power: 0.
+  def b6: (.B6 // 0);
+  def fold: .B4 + .B5 + b6;
   def rel(a; b): if b == 0 then null else ((a - b) / b | fabs) end;
   def family: if .dt_scale != 1 then "dt-scale" elif .density != 0.01 then "density" else "spacing" end;
   (map(select(.dt_scale == 1 and .density == 0.01)) | group_by(.hi_mm)
@@ -23,12 +26,12 @@ jq -s -r '
      | $ref[.hi_mm | tostring] as $r
      | [.case, family, .hi_mm, .spacing, .mesh_spacing, (.hi_mm / 59 / .mesh_spacing), .dt_scale,
         .density, .tets, .nodes, .steps34, .cpu29_s, .cpu34_s, .inverted34, $r.case,
-        .ga29.volume_ml, .ga29.gi, (.ga29 | fold), .ga29.B6,
-        .ga34.volume_ml, .ga34.gi, (.ga34 | fold), .ga34.B6,
+        .ga29.volume_ml, .ga29.gi, (.ga29 | fold), (.ga29 | b6),
+        .ga34.volume_ml, .ga34.gi, (.ga34 | fold), (.ga34 | b6),
         rel(.ga29.volume_ml; $r.ga29.volume_ml), rel(.ga29.gi; $r.ga29.gi),
         rel(.ga29.gi - 1; $r.ga29.gi - 1), rel(.ga29 | fold; $r.ga29 | fold),
-        rel(.ga29.B6; $r.ga29.B6),
+        rel(.ga29 | b6; $r.ga29 | b6),
         rel(.ga34.volume_ml; $r.ga34.volume_ml), rel(.ga34.gi; $r.ga34.gi),
         rel(.ga34.gi - 1; $r.ga34.gi - 1), rel(.ga34 | fold; $r.ga34 | fold),
-        rel(.ga34.B6; $r.ga34.B6)] | @csv)
+        rel(.ga34 | b6; $r.ga34 | b6)] | @csv)
 ' "$@"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One convergence run as a JSON object: its settings, cost (CPU and wall
 # seconds of mesh-prep and both grow segments), mesh size, steps, and the
-# measures at 29 and 34 GW from its study-table CSV.
+# measures at 29 and 34 GW from its study-table CSV (an empty cell, e.g. B6
+# when N eigenpairs do not reach band 6, becomes null).
 # Usage: run_json.sh DIR CASE HI SPACING DT_SCALE DENSITY
 set -euo pipefail
 D=$1 CASE=$2 HI=$3 SPACING=$4 DT=$5 RHO=$6
@@ -10,7 +11,7 @@ cpu() { awk 'END { printf "%.3f", $2 + $3 }' "$1"; }
 wall() { awk 'END { printf "%.3f", $1 }' "$1"; }
 row() {  # GA -> JSON object of the table row
   awk -F, -v ga="$1" 'NR == 1 { for (i = 1; i <= NF; i++) h[i] = $i; next }
-    $2 + 0 == ga + 0 { printf "{"; for (i = 1; i <= NF; i++) printf "%s\"%s\": %s", (i > 1 ? ", " : ""), h[i], $i; printf "}" }' "$D/table.csv"
+    $2 + 0 == ga + 0 { printf "{"; for (i = 1; i <= NF; i++) printf "%s\"%s\": %s", (i > 1 ? ", " : ""), h[i], ($i == "" ? "null" : $i); printf "}" }' "$D/table.csv"
 }
 jq -n --arg case "$CASE" --argjson hi "$HI" --argjson spacing "$SPACING" --argjson dt "$DT" \
   --argjson rho "$RHO" --argjson r29 "$(cat "$D/grow29.json")" --argjson r34 "$(cat "$D/grow34.json")" \
