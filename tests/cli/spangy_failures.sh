@@ -100,4 +100,20 @@ expect_error 1 "unref.off: 1 vertex\(es\) used by no triangle: 4 \(a copy of ver
 printf 'OFF\n5 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1.0000000001 0 0\n3 0 2 1\n3 0 4 3\n3 0 3 2\n3 1 2 3\n' > near.off
 expect_error 1 "near.off: surface is not closed: 4 boundary edge.*2 boundary vertices lie within 1e-6 .* \(e.g. 1 and 4 at \(1, 0, 0\), distance 1e-10\): nearly coincident" -- \
   "$BIN/spangy" near.off --eigenpairs 3
+# Two fans touching at one vertex: the last vertex of an icosphere replaced
+# by the vertex farthest from it (no common neighbours, so every edge stays
+# manifold and the surface connected).
+"$BIN/shape-gen" icosphere --subdivisions 1 -o ico1.off -q
+awk 'NR == 2 { nv = $1; nf = $2; next } NR == 1 { next }
+  NR <= nv + 2 { x[NR - 3] = $1; y[NR - 3] = $2; z[NR - 3] = $3; next }
+  { t[++k] = $0 }
+  END { last = nv - 1; best = -1
+    for (i = 0; i < last; i++) {
+      d = (x[i] - x[last])^2 + (y[i] - y[last])^2 + (z[i] - z[last])^2; if (d > best) { best = d; a = i } }
+    print "OFF"; print nv - 1, nf, 0
+    for (i = 0; i < last; i++) printf "%.17g %.17g %.17g\n", x[i], y[i], z[i]
+    for (j = 1; j <= k; j++) { split(t[j], f, " "); for (q = 2; q <= 4; q++) if (f[q] == last) f[q] = a
+      print 3, f[2], f[3], f[4] } }' ico1.off > fans.off
+expect_error 1 "fans.off: surface is not a 2-manifold: 1 non-manifold vertex\(es\) \(triangle fans touching at one vertex\)" -- \
+  "$BIN/spangy" fans.off --eigenpairs 5
 echo ok
