@@ -10,12 +10,15 @@
 #include <nlohmann/json.hpp>
 
 #include "atomic_file.hpp"
+#include "boundary.hpp"
 #include "cli.hpp"
+#include "contact.hpp"
 #include "error.hpp"
 #include "growth_schedule.hpp"
 #include "progress.hpp"
 #include "simulation.hpp"
 #include "state.hpp"
+#include "tet_stability.hpp"
 
 namespace foldkit::cli {
 
@@ -113,19 +116,117 @@ void apply_params(State& s) {
   s.params_set = true;
 }
 
+// Below this initial cortical thickness in mesh spacings (Hi / a) the cortex
+// is not resolved: the study's run at Hi / a = 0.38 did not fold
+// (results/stability/grow.md). Tallinen's own meshes use Hi / a = 0.76.
+constexpr double kMinThicknessOverSpacing = 0.5;
+// Contact penalty kc / K: its stiffness kc K a^2 / hc on a surface node of
+// mass ~ rho a^3 oscillates at omega dt ~ dt_scale sqrt(kc) / 10, so large
+// kc dt_scale^2 blows up once folds touch (measured limits: 450 at kc 100,
+// 740 at kc 1000; kc 10 at dt-scale 1 is far inside); below kc 1 folds
+// interpenetrate (results/stability/grow.md).
+constexpr double kMaxContactStiffnessDt2 = 300.0;
+constexpr double kMinContactStiffness = 1.0;
+
+// Checks before the time loop (results/stability/grow.md): refuses a
+// dt-scale beyond the bound set by the mesh's thinnest tet (every measured
+// run there blew up); warns (first segment only) above the estimated stable
+// dt-scale, for an unresolved cortex, for a contact stiffness outside its
+// useful range, and for contact already active in the reference state.
+void check_stability(const State& s, bool first) {
+  const ModelParams& p = s.params;
+  const double a = s.mesh_spacing;
+  const TetStability st = with_context(opt.input, [&] { return tet_stability(s.X, s.tets); });
+  if (st.nonpositive > 0)
+    throw Error(opt.input + ": " + std::to_string(st.nonpositive) +
+                " tets have non-positive reference volume (tet " + std::to_string(st.worst_tet) +
+                "); the state is not a valid reference mesh");
+  const double cfl = cfl_dt_scale(st.min_nodal_length, a, p);
+  const DtScaleBounds bound = dt_scale_bounds(st, a, p);
+  char line[1024];
+  std::snprintf(line, sizeof line,
+                "mesh: thinnest tet %ld (altitude %.3g a), thinnest node %ld (nodal CFL length "
+                "%.3g a, CFL dt-scale %.3g): stable dt-scale estimated at %.3g, refused above %.3g",
+                static_cast<long>(st.worst_tet), st.min_altitude / a,
+                static_cast<long>(st.worst_node), st.min_nodal_length / a, cfl, bound.estimate,
+                bound.refuse);
+  info(line);
+  if (p.dt_scale > bound.refuse) {
+    std::snprintf(line, sizeof line,
+                  "%s: --dt-scale %.4g is beyond the stability bound of this mesh: its thinnest "
+                  "tet %ld (altitude %.3g a) allows at most %.3g (every measured run beyond the "
+                  "bound blew up; estimated stable: %.3g); use a smaller --dt-scale, or remesh "
+                  "(mesh-prep removes slivers unless --no-optimise)",
+                  opt.input.c_str(), p.dt_scale, static_cast<long>(st.worst_tet),
+                  st.min_altitude / a, bound.refuse, bound.estimate);
+    throw Error(line);
+  }
+  if (!first) return;
+  if (p.dt_scale > bound.estimate) {
+    std::snprintf(line, sizeof line,
+                  "--dt-scale %.4g is above the stable dt-scale estimated for this mesh (%.3g; "
+                  "thinnest tet %ld, altitude %.3g a; thinnest node %ld, nodal CFL length %.3g "
+                  "a); the run may blow up",
+                  p.dt_scale, bound.estimate, static_cast<long>(st.worst_tet), st.min_altitude / a,
+                  static_cast<long>(st.worst_node), st.min_nodal_length / a);
+    warn(line);
+  }
+  const double ratio = p.thickness_initial / a;
+  if (ratio < kMinThicknessOverSpacing) {
+    std::snprintf(line, sizeof line,
+                  "initial cortical thickness %.3g mm is %.2f mesh spacings (a = %.3g mm): "
+                  "below %.1f the cortex is not resolved and may not fold; use a finer mesh "
+                  "(mesh-prep --surface-spacing-mm %.2g or less)",
+                  p.thickness_initial * kMmPerModelUnit, ratio, a * kMmPerModelUnit,
+                  kMinThicknessOverSpacing,
+                  p.thickness_initial * kMmPerModelUnit / kMinThicknessOverSpacing);
+    warn(line);
+  }
+  if (p.contact && p.contact_stiffness * p.dt_scale * p.dt_scale > kMaxContactStiffnessDt2)
+    warn("--contact-stiffness " + num(p.contact_stiffness) + " with --dt-scale " + num(p.dt_scale) +
+         ": kc dt_scale^2 is above " + num(kMaxContactStiffnessDt2) +
+         ", where the contact penalty's oscillation outruns the time step once folds touch "
+         "(measured blow-ups above 450); the useful range is kc 10 to 100 at dt-scale 1");
+  if (p.contact && p.contact_stiffness < kMinContactStiffness)
+    warn("--contact-stiffness " + num(p.contact_stiffness) + " is below " +
+         num(kMinContactStiffness) +
+         ": too soft to stop folds from interpenetrating (measured: 50 intersecting triangle "
+         "pairs at 40 GW with kc 0.1, none with 10)");
+  if (p.contact) {
+    // Surfaces closer than hc in the stress-free reference are pushed apart
+    // at once by the full penalty: on small surface nodes that is a blow-up
+    // at step 1 (brain_simp_red.mesh).
+    Contact c(boundary_faces(s.tets), s.x.rows(), a, p.bulk, s.hemispheres, s.midplane_axis,
+              s.midplane_offset, s.X, p.contact_stiffness);
+    c.rebuild(s.x);
+    const std::size_t n = c.active_pairs(s.x);
+    if (n > 0)
+      warn("contact is active in the initial state: " + std::to_string(n) +
+           " surface node-triangle pairs are closer than hc = 0.2 a (" + num(c.hc()) +
+           "), so the penalty pushes them apart from step 1 (a blow-up when the nodes are "
+           "small); remesh with a spacing below the narrowest gap, or --no-contact");
+  }
+}
+
 }  // namespace
 
 ToolSpec spec() {
-  return {"grow", "integrate the brain growth model from the state's GA to --to-ga",
-          "Reads a state .vtu (from mesh-prep or an earlier grow) and writes the state at "
-          "--to-ga. Model units are dimensionless (DESIGN section 4); thicknesses are given in mm "
-          "and converted with 59 mm per model unit (the BLL at 22 GW). Model parameters are set "
-          "by the first segment and stored in the state; later segments must agree (or pass "
-          "--override-params). Time runs on a global grid t_n = n dt, the output holds the step "
-          "closest to t(--to-ga) and GA = --to-ga, so segments chain to exactly the bytes of one "
-          "continuous run. Damping follows Tallinen's code: force gamma Vn0 v per node (rate "
-          "gamma/density per unit t). Numerical failure (non-finite or runaway velocities, more "
-          "than 1% inverted tets) stops with exit 1 and writes nothing."};
+  return {
+      "grow", "integrate the brain growth model from the state's GA to --to-ga",
+      "Reads a state .vtu (from mesh-prep or an earlier grow) and writes the state at "
+      "--to-ga. Model units are dimensionless (DESIGN section 4); thicknesses are given in mm "
+      "and converted with 59 mm per model unit (the BLL at 22 GW). Model parameters are set "
+      "by the first segment and stored in the state; later segments must agree (or pass "
+      "--override-params). Time runs on a global grid t_n = n dt, the output holds the step "
+      "closest to t(--to-ga) and GA = --to-ga, so segments chain to exactly the bytes of one "
+      "continuous run. Damping follows Tallinen's code: force gamma Vn0 v per node (rate "
+      "gamma/density per unit t). Numerical failure (non-finite or runaway velocities, more "
+      "than 1% inverted tets) stops with exit 1 and writes nothing. Before the loop the mesh is "
+      "checked (results/stability/grow.md): a --dt-scale beyond which every measured run blew "
+      "up, given the mesh's thinnest tet, is refused (exit 1, naming the tet); on the first "
+      "segment grow warns for a dt-scale above the stable one estimated from the thinnest "
+      "tet and node, for an initial thickness below 0.5 mesh spacings, for contact already "
+      "active at the start, and for a contact stiffness below 1 or times dt-scale^2 above 300."};
 }
 
 void usage(CLI::App& app) {
@@ -195,6 +296,7 @@ void run() {
     throw Error("--to-ga " + num(opt.to_ga) + " is earlier than the state's GA " + num(s.ga) +
                 " (" + opt.input + ")");
   const double dt = time_step(s.params, s.mesh_spacing);
+  check_stability(s, first);
   long long n0 = s.step;
   if (static_cast<double>(n0) * dt != s.t) {
     const long long n = step_of_time(s.t, dt);

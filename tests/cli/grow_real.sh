@@ -7,7 +7,8 @@ source "${BASH_SOURCE%/*}/helpers/common.sh"
 "$BIN/grow" s22.vtu --to-ga 26 -o s26.vtu 2>err.txt || { cat err.txt >&2; fail "grow failed"; }
 grep -Eq "steps in .* s \(.* steps/s, .* ns per tet-step\), 0 inverted tets" err.txt \
   || { cat err.txt >&2; fail "summary missing or inverted tets"; }
-grep -q "warning" err.txt && { cat err.txt >&2; fail "unexpected warning"; }
+# Hi/a is 0.36 on this coarse test mesh: grow's resolution warning is expected.
+grep -v "initial cortical thickness" err.txt | grep -q "warning" && { cat err.txt >&2; fail "unexpected warning"; }
 if [ -x "$BIN/surface-extract" ] && [ -x "$BIN/gi" ]; then
   "$BIN/surface-extract" -q s22.vtu -o a22.vtu
   "$BIN/surface-extract" -q s26.vtu -o a26.vtu
