@@ -226,7 +226,12 @@ void run() {
   t = Clock::now();
   EigenPairs e;
   const std::uint64_t sum = mesh_checksum(m.points, F);
-  // Pinched surfaces: refused before the expensive solve (see kPinchRatio).
+  // Pinched surfaces (see kPinchRatio): refused, not just warned about, since
+  // their band powers look like any others (finite, plausible) and would
+  // sit in a study's table next to surfaces whose bands mean other
+  // wavelengths, with the warning lost in a pipeline log. Checked before the
+  // expensive solve, so the refusal is cheap; --allow-pinched analyses such a
+  // surface on purpose.
   auto check_pinch = [&](double l1, double l2, const std::string& from) {
     const double ratio = l1 * area / (8 * M_PI), gap = l2 / l1;
     info("lambda_1 area / (8 pi) = " + g3(ratio) + ", lambda_2 / lambda_1 = " + g3(gap) + from);
