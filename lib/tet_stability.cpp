@@ -77,9 +77,10 @@ double cfl_dt_scale(double h, double a, const ModelParams& p) {
 DtScaleBounds dt_scale_bounds(const TetStability& st, double a, const ModelParams& p) {
   DtScaleBounds b;
   const double h_eff = a * std::pow(std::max(st.min_altitude, 0.0) / a, kAltitudeExponent);
-  b.refuse = kUnstableOverAltitudeCfl * cfl_dt_scale(h_eff, a, p);
-  b.estimate =
-      std::min(kStableOverNodalCfl * cfl_dt_scale(st.min_nodal_length, a, p), 0.5 * b.refuse);
+  const double altitude = kUnstableOverAltitudeCfl * cfl_dt_scale(h_eff, a, p);
+  const double nodal = cfl_dt_scale(st.min_nodal_length, a, p);
+  b.refuse = std::max(kUnstableOverNodalCfl * nodal, altitude);
+  b.estimate = std::min(kStableOverNodalCfl * nodal, 0.5 * altitude);
   return b;
 }
 

@@ -29,19 +29,23 @@
 namespace foldkit {
 
 // Bounds on the stable dt-scale, fitted to the largest stable dt-scale
-// measured on 12 meshes (results/stability/grow.md: the default brain at
-// spacings 0.05 and 0.08 with and without sliver removal, with one tet
-// flattened to 1e-3 and 1e-4 a, Tallinen's sphere5.mesh, a cube grid with a
-// tet flattened to 1 ... 1e-6 a; grow 22 -> 26 or 30 GW):
-//  - refuse: every run above 1.26 cfl_dt_scale(a (h_min / a)^0.2) blew up
-//    (measured limits 0.5 to 0.97 times it). A flat tet costs only
-//    (h / a)^0.2: its stiff mode saturates once it flips.
-//  - estimate: the smaller of 3 times the nodal CFL dt-scale (measured
-//    limits 2.1 to 27 times it; it catches short edges, which set
-//    sphere5.mesh's limit) and half the refusal bound. No measured limit was
-//    below it.
+// measured on 15 meshes (results/stability/grow.md: the default brain at
+// spacings 0.2, 0.08 and 0.05, with and without sliver removal, with one tet
+// flattened to 1e-2, 1e-3 and 1e-4 a; Tallinen's sphere5.mesh and
+// brain_simp_red.mesh; a cube grid with one tet flattened to 1 ... 1e-6 a;
+// grow 22 -> 26 or 30 GW). Two regimes: the linear one follows the nodal
+// CFL dt-scale (measured limits 2.1 to 5.2 times it while the thinnest tet
+// is above 1e-4 a), but a very flat tet's stiff mode saturates once it flips,
+// so its cost levels off at about (h_min / a)^0.2 (measured limits 0.5 to
+// 0.97 times 1.26 cfl_dt_scale(a (h_min / a)^0.2), except where the nodal
+// term is the larger).
+//  - refuse: above the larger of 6 times the nodal CFL dt-scale and
+//    1.26 cfl_dt_scale(a (h_min / a)^0.2) every measured run blew up.
+//  - estimate: the smaller of 3 times the nodal CFL dt-scale and half the
+//    altitude bound; no measured limit was below it.
 constexpr double kAltitudeExponent = 0.2;
 constexpr double kUnstableOverAltitudeCfl = 1.26;
+constexpr double kUnstableOverNodalCfl = 6.0;
 constexpr double kStableOverNodalCfl = 3.0;
 
 struct TetStability {

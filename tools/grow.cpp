@@ -129,7 +129,7 @@ constexpr double kMaxContactStiffnessDt2 = 300.0;
 constexpr double kMinContactStiffness = 1.0;
 
 // Checks before the time loop (results/stability/grow.md): refuses a
-// dt-scale beyond the bound set by the mesh's thinnest tet (every measured
+// dt-scale beyond the bound set by the mesh's thinnest tet and node (every measured
 // run there blew up); warns (first segment only) above the estimated stable
 // dt-scale, for an unresolved cortex, for a contact stiffness outside its
 // useful range, and for contact already active in the reference state.
@@ -153,12 +153,14 @@ void check_stability(const State& s, bool first) {
   info(line);
   if (p.dt_scale > bound.refuse) {
     std::snprintf(line, sizeof line,
-                  "%s: --dt-scale %.4g is beyond the stability bound of this mesh: its thinnest "
-                  "tet %ld (altitude %.3g a) allows at most %.3g (every measured run beyond the "
-                  "bound blew up; estimated stable: %.3g); use a smaller --dt-scale, or remesh "
-                  "(mesh-prep removes slivers unless --no-optimise)",
-                  opt.input.c_str(), p.dt_scale, static_cast<long>(st.worst_tet),
-                  st.min_altitude / a, bound.refuse, bound.estimate);
+                  "%s: --dt-scale %.4g is beyond the stability bound of this mesh, %.3g, set "
+                  "by its thinnest tet %ld (altitude %.3g a) and node %ld (nodal CFL length "
+                  "%.3g a): every measured run beyond the bound blew up (estimated stable: "
+                  "%.3g); use a smaller --dt-scale, or remesh (mesh-prep removes slivers unless "
+                  "--no-optimise)",
+                  opt.input.c_str(), p.dt_scale, bound.refuse, static_cast<long>(st.worst_tet),
+                  st.min_altitude / a, static_cast<long>(st.worst_node), st.min_nodal_length / a,
+                  bound.estimate);
     throw Error(line);
   }
   if (!first) return;
@@ -223,7 +225,7 @@ ToolSpec spec() {
       "gamma/density per unit t). Numerical failure (non-finite or runaway velocities, more "
       "than 1% inverted tets) stops with exit 1 and writes nothing. Before the loop the mesh is "
       "checked (results/stability/grow.md): a --dt-scale beyond which every measured run blew "
-      "up, given the mesh's thinnest tet, is refused (exit 1, naming the tet); on the first "
+      "up, given the mesh's thinnest tet and node, is refused (exit 1, naming them); on the first "
       "segment grow warns for a dt-scale above the stable one estimated from the thinnest "
       "tet and node, for an initial thickness below 0.5 mesh spacings, for contact already "
       "active at the start, and for a contact stiffness below 1 or times dt-scale^2 above 300."};

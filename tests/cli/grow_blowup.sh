@@ -14,7 +14,7 @@ expect_error 1 "numerical failure at step [0-9]+ \(GA 2[0-9.]+\): .* exceeds the
 [ -e x.vtu ] && fail "output written after a blow-up"
 grep -q "warning: --dt-scale 14.8 is above the stable dt-scale estimated" err.txt ||
   fail "no warning before the blow-up"
-expect_error 1 "dt-scale 50 is beyond the stability bound of this mesh: its thinnest tet [0-9]+" -- \
+expect_error 1 "dt-scale 50 is beyond the stability bound of this mesh, [0-9.]+, set by its thinnest tet [0-9]+" -- \
   "$BIN/grow" s22.vtu --to-ga 26 -o x.vtu --dt-scale 50
 grep -q "numerical failure" err.txt && fail "refusal came after stepping"
 [ -e x.vtu ] && fail "output written after a refusal"

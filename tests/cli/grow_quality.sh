@@ -45,7 +45,7 @@ expect_error 1 "numerical failure at step" -- "${G[@]}" cube_1e-3.vtu --to-ga 26
 grep -q "warning: --dt-scale 4 is above the stable dt-scale estimated for this mesh .*thinnest tet 252" \
   err.txt || fail "no warning before the blow-up"
 # Flattened to 1e-6: refused at dt-scale 2 before the first step.
-expect_error 1 "cube_1e-6.vtu: --dt-scale 2 is beyond the stability bound of this mesh: its thinnest tet 252 \(altitude 8.79e-07 a\)" -- \
+expect_error 1 "cube_1e-6.vtu: --dt-scale 2 is beyond the stability bound of this mesh, [0-9.]+, set by its thinnest tet 252 \(altitude 8.79e-07 a\) and node 62" -- \
   "${G[@]}" cube_1e-6.vtu --to-ga 26 -o x.vtu --dt-scale 2
 grep -q "numerical failure" err.txt && fail "refusal came after stepping"
 [ -e x.vtu ] && fail "output written on error"
