@@ -47,6 +47,13 @@ sed 's/^0.2 0.2 0.1$/0.2 0.2 -0.1/' two.off > apart.off
 awk 'NR == 2 { $2 = 7; print; next } NR < 2 + 8 + 7 + 1 { print }' two.off > open.off
 [ "$("$BIN/surface-check" open.off | jq -c '[.closed,.boundary_edges,.triangles]')" = "[false,3,7]" ] ||
   fail "open surface"
+# A fin on edge (0, 1) of A: that edge is in three triangles; not counted.
+awk 'NR == 2 { print "9 9 0"; next } NR == 10 { print; print "0.5 -1 0"; next } { print }
+  END { print "3 0 1 8" }' two.off > fin.off
+"$BIN/surface-check" fin.off -o fin.json 2>err.txt
+[ "$(q '[.nonmanifold_edges,.boundary_edges,.manifold,.self_intersecting_pairs]' fin.json)" = \
+  "[1,2,false,null]" ] || fail "fin: $(cat fin.json)"
+grep -q "not an oriented edge-manifold surface" err.txt || fail "no warning for the fin"
 # A tet mesh is not a surface.
 "$BIN/mesh-prep" -q -o s.vtu --surface-spacing 0.3 --interior-spacing 0.5
 expect_error 1 "tetrahedral mesh" -- "$BIN/surface-check" s.vtu
