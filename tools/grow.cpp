@@ -133,7 +133,11 @@ constexpr double kMinContactStiffness = 1.0;
 // run there blew up); warns (first segment only) above the estimated stable
 // dt-scale, for an unresolved cortex, for a contact stiffness outside its
 // useful range, and for contact already active in the reference state.
-void check_stability(const State& s, bool first) {
+struct StabilityReport {
+  double min_altitude_over_a = 0, min_nodal_length_over_a = 0, estimate = 0, bound = 0;
+};
+
+StabilityReport check_stability(const State& s, bool first) {
   const ModelParams& p = s.params;
   const double a = s.mesh_spacing;
   const TetStability st = with_context(opt.input, [&] { return tet_stability(s.X, s.tets); });
@@ -151,6 +155,8 @@ void check_stability(const State& s, bool first) {
                 static_cast<long>(st.worst_node), st.min_nodal_length / a, cfl, bound.estimate,
                 bound.refuse);
   info(line);
+  const StabilityReport rep{st.min_altitude / a, st.min_nodal_length / a, bound.estimate,
+                            bound.refuse};
   if (p.dt_scale > bound.refuse) {
     std::snprintf(line, sizeof line,
                   "%s: --dt-scale %.4g is beyond the stability bound of this mesh, %.3g, set "
@@ -163,7 +169,7 @@ void check_stability(const State& s, bool first) {
                   bound.estimate);
     throw Error(line);
   }
-  if (!first) return;
+  if (!first) return rep;
   if (p.dt_scale > bound.estimate) {
     std::snprintf(line, sizeof line,
                   "--dt-scale %.4g is above the stable dt-scale estimated for this mesh (%.3g; "
@@ -208,6 +214,7 @@ void check_stability(const State& s, bool first) {
            "), so the penalty pushes them apart from step 1 (a blow-up when the nodes are "
            "small); remesh with a spacing below the narrowest gap, or --no-contact");
   }
+  return rep;
 }
 
 }  // namespace
@@ -281,7 +288,8 @@ void usage(CLI::App& app) {
                  "tets, contact pairs (written as the run goes)");
   app.add_option("--report", opt.report,
                  "JSON summary of the segment: GA and steps from/to, dt, tets, nodes, wall "
-                 "seconds, ns per tet-step, inverted tets (written after the state)");
+                 "seconds, ns per tet-step, inverted tets, thinnest tet and node (over a), "
+                 "estimated stable dt-scale and refusal bound (written after the state)");
   app.add_option("--log-every", opt.log_every, "log every N global steps")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -298,7 +306,7 @@ void run() {
     throw Error("--to-ga " + num(opt.to_ga) + " is earlier than the state's GA " + num(s.ga) +
                 " (" + opt.input + ")");
   const double dt = time_step(s.params, s.mesh_spacing);
-  check_stability(s, first);
+  const StabilityReport stability = check_stability(s, first);
   long long n0 = s.step;
   if (static_cast<double>(n0) * dt != s.t) {
     const long long n = step_of_time(s.t, dt);
@@ -374,6 +382,10 @@ void run() {
     j["wall_s"] = secs;
     j["ns_per_tet_step"] = tet_steps > 0 ? 1e9 * secs / tet_steps : 0.0;
     j["inverted_tets"] = inverted;
+    j["min_altitude_over_a"] = stability.min_altitude_over_a;
+    j["min_nodal_length_over_a"] = stability.min_nodal_length_over_a;
+    j["dt_scale_estimate"] = stability.estimate;
+    j["dt_scale_bound"] = stability.bound;
     write_file_atomic(opt.report, j.dump(2) + "\n");
   }
 }

@@ -41,6 +41,12 @@ grep -q "warning" err.txt && fail "cube_0 warns: $(cat err.txt)"
 grep -q "thinnest tet 252 (altitude 0.000879 a), thinnest node 62" err.txt ||
   fail "cube_1e-3 report: $(cat err.txt)"
 grep -q "warning" err.txt && fail "cube_1e-3 warns at dt-scale 1"
+# --report carries the thinnest tet: 0.5 d / a = 288 d / (192 + 96 sqrt 2).
+"${G[@]}" cube_1e-3.vtu --to-ga 22.1 -o r.vtu --report r.json -q
+awk -v h="$(jq .min_altitude_over_a r.json)" 'BEGIN { w = 288e-3 / (192 + 96 * sqrt(2));
+  exit !(h > w * (1 - 1e-9) && h < w * (1 + 1e-9)) }' || fail "report altitude $(jq .min_altitude_over_a r.json)"
+[ "$(jq '.dt_scale_estimate < 2.78 and .dt_scale_bound > 2.93' r.json)" = true ] ||
+  fail "estimate/bound do not bracket the measured limit 2.78..2.93: $(cat r.json)"
 expect_error 1 "numerical failure at step" -- "${G[@]}" cube_1e-3.vtu --to-ga 26 -o x.vtu --dt-scale 4
 grep -q "warning: --dt-scale 4 is above the stable dt-scale estimated for this mesh .*thinnest tet 252" \
   err.txt || fail "no warning before the blow-up"
