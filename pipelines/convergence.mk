@@ -29,11 +29,16 @@ DT_SCALES   ?= 0.5 1.5 2 3
 DENSITIES   ?= 0.0025 0.04 0.16
 VARY_SPACING ?= 0.05
 
+# Runs that stop with grow's blow-up error (a result: see README.md and
+# failures.txt) are left out of the collection; the finest Hi 2.48 mm mesh
+# then runs at half the time step (FINE_EXTRA).
+FAILED     ?= H2.48_s0.022
+FINE_EXTRA ?= H2.48_s0.022_dt0.5
 ladder_cases = $(foreach s,$(LADDER_$(1)),H$(1)_s$(s))
-CASES := $(call ladder_cases,2.48) \
+CASES := $(filter-out $(FAILED),$(call ladder_cases,2.48) \
   $(foreach d,$(DT_SCALES),H2.48_s$(VARY_SPACING)_dt$(d)) \
   $(foreach r,$(DENSITIES),H2.48_s$(VARY_SPACING)_rho$(r)) \
-  $(call ladder_cases,1.48) $(call ladder_cases,5.96)
+  $(call ladder_cases,1.48) $(call ladder_cases,5.96)) $(FINE_EXTRA)
 
 # Fields of a case name: H<hi>_s<spacing>[_dt<x>|_rho<x>]
 hi_of      = $(patsubst H%,%,$(word 1,$(subst _, ,$(1))))
@@ -77,11 +82,11 @@ $(W)/%/spangy29.json: $(W)/%/surf29.vtu $(BIN)/spangy
 $(W)/%/spangy34.json: $(W)/%/surf34.vtu $(BIN)/spangy
 	@$(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
 
-all: $(R)/runs.csv $(R)/speed_accuracy.png $(R)/convergence.md
+all: $(R)/runs.csv $(R)/speed_accuracy.png $(R)/convergence.md $(R)/ladder_GA34.png
 
 $(R)/runs.csv: $(CASES:%=$(W)/%/run.json) $(COLLECT)
 	@mkdir -p $(R)
-	@$(COLLECT) $(CASES:%=$(W)/%/run.json) > $@.tmp && mv $@.tmp $@
+	@VARY=$(VARY_SPACING) $(COLLECT) $(CASES:%=$(W)/%/run.json) > $@.tmp && mv $@.tmp $@
 
 $(R)/speed_accuracy.png: $(R)/runs.csv pipelines/convergence/speed_accuracy.gp
 	@gnuplot -e "runs='$(R)/runs.csv'; out='$@.tmp.png'" pipelines/convergence/speed_accuracy.gp && mv $@.tmp.png $@
@@ -89,11 +94,14 @@ $(R)/speed_accuracy.png: $(R)/runs.csv pipelines/convergence/speed_accuracy.gp
 $(R)/convergence.md: $(R)/runs.csv pipelines/convergence/table.sh
 	@pipelines/convergence/table.sh $(R)/runs.csv > $@.tmp && mv $@.tmp $@
 
-# Pictures of the finest and coarsest Hi 2.48 runs at 34 GW (fold positions).
-pictures: $(foreach s,$(firstword $(LADDER_2.48)) 0.05 $(lastword $(LADDER_2.48)),$(R)/H2.48_s$(s)_GA34.png)
-$(R)/%_GA34.png: $(W)/%/surf34.vtu $(BIN)/render
-	@$(BIN)/render $< --view lateral --width 640 --height 420 $(Q) -o $@
+# Fold positions: the Hi 2.48 mm ladder at 34 GW side by side, one scale.
+LADDER_PNGS := $(foreach s,$(LADDER_2.48),$(W)/H2.48_s$(s)/lateral34.png)
+$(R)/ladder_GA34.png: $(LADDER_PNGS) $(BIN)/montage
+	@$(BIN)/montage $(LADDER_PNGS) --columns 4 $(foreach s,$(LADDER_2.48),--label "spacing $(s)") \
+	  --title "Hi 2.48 mm at 34 GW, lateral view: surface spacing ladder" $(Q) -o $@
+$(W)/%/lateral34.png: $(W)/%/surf34.vtu $(BIN)/render
+	@$(BIN)/render $< --view lateral --width 640 --height 420 --fixed-scale 0.25 $(Q) -o $@
 
 runs: $(CASES:%=$(W)/%/run.json)
 
-.PHONY: all pictures runs
+.PHONY: all runs

@@ -3,7 +3,7 @@
 # table and figures in $(R). `make paper HI="2.48" GA="22 26 29"` narrows it;
 # `make -j2 paper` runs two thicknesses side by side; an interrupted run
 # resumes where it stopped (every file is written atomically).
-# Layout: $(W)/Hi<h>/GA<g>/{state.vtu, surface-wang.vtu, surface-tallinen.vtu,
+# Layout: $(W)/Hi<h>-s<spacing>/GA<g>/{state.vtu, surface-wang.vtu, surface-tallinen.vtu,
 # gi.json, spangy.json, seconds.txt}. The volume fit uses one thickness
 # (VOL_HI): volume-fit takes one sample per GA and set, and the volume
 # barely depends on Hi (within 0.1% at 22 GW).
@@ -19,30 +19,32 @@ R      ?= results/paper
 Q      := --quiet --force
 SPANGY_OPTS ?= --eigenpairs 1500
 
-# Mesh resolution per thickness: surface spacing a = 1.3 Hi (model units,
-# 1 unit = 59 mm), the ratio of Tallinen's own brain mesh (a = 0.055 for
-# H = 0.042), clamped to [0.0326, 0.06] so the thinnest cortex stays within
-# this machine's budget (0.025 for Hi 0.74 mm meant 287k tets and about 4 s
-# per step here) and the thickest keeps a smooth surface. Why:
-# results/paper/README.md.
-SPACING_0.74 ?= 0.0326
-SPACING_1.48 ?= 0.0326
-SPACING_1.98 ?= 0.0436
-SPACING_2.48 ?= 0.0547
-SPACING_2.98 ?= 0.06
-SPACING_5.96 ?= 0.06
-SPACING_DEFAULT ?= 0.05
-spacing = $(or $(SPACING_$(1)),$(SPACING_DEFAULT))
+# Mesh resolution per thickness: surface spacing a = Hi / CORTEX_ELEMENTS
+# (model units, 1 unit = 59 mm), i.e. CORTEX_ELEMENTS elements across the
+# initial cortex, clamped to [SPACING_MIN, SPACING_MAX]: below SPACING_MIN
+# the run does not fit this machine's budget, above SPACING_MAX the surface
+# is too coarse to show folds. The ratio comes from the speed-versus-accuracy
+# study (results/convergence/README.md); SPACING_<hi> overrides one
+# thickness. Each run lives in a folder named by its spacing, so a change of
+# resolution starts afresh and never mixes meshes.
+CORTEX_ELEMENTS ?= 1.35
+SPACING_MIN ?= 0.022
+SPACING_MAX ?= 0.06
+spacing_rule = $(shell awk -v h=$(1) -v r=$(CORTEX_ELEMENTS) -v lo=$(SPACING_MIN) -v hi=$(SPACING_MAX) \
+  'BEGIN { a = h / 59 / r; if (a < lo) a = lo; if (a > hi) a = hi; printf "%.4g", a }')
+spacing = $(or $(SPACING_$(1)),$(call spacing_rule,$(1)))
+# Run folder of a thickness
+run = $(W)/Hi$(1)-s$(call spacing,$(1))
 
 define hi_rules
-$(W)/Hi$(1)/GA$(firstword $(GA))/state.vtu: $(BIN)/mesh-prep
+$(call run,$(1))/GA$(firstword $(GA))/state.vtu: $(BIN)/mesh-prep
 	@mkdir -p $$(@D)
 	@echo "[paper] Hi $(1): mesh-prep (surface spacing $(call spacing,$(1)))"
 	@/usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/mesh-prep --surface-spacing $(call spacing,$(1)) $(Q) -o $$@
 endef
 
 define grow_rule
-$(W)/Hi$(1)/GA$(3)/state.vtu: $(W)/Hi$(1)/GA$(2)/state.vtu $(BIN)/grow
+$(call run,$(1))/GA$(3)/state.vtu: $(call run,$(1))/GA$(2)/state.vtu $(BIN)/grow
 	@mkdir -p $$(@D)
 	@echo "[paper] Hi $(1): grow $(2) -> $(3) GW"
 	@/usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/grow $$< --to-ga $(3) --thickness-mm $(1) $(Q) -o $$@
@@ -64,12 +66,12 @@ $(foreach h,$(HI),$(foreach p,$(call pairs,$(GA)),$(eval $(call grow_rule,$(h),$
 %/lateral.png: %/surface-wang.vtu $(BIN)/render
 	@$(BIN)/render $< --view lateral --width 720 --height 480 --fixed-scale 0.17 $(Q) -o $@
 
-dirs      := $(foreach h,$(HI),$(foreach g,$(GA),$(W)/Hi$(h)/GA$(g)))
-rows      := $(foreach h,$(HI),$(foreach g,$(GA),$(h),$(W)/Hi$(h)/GA$(g)/surface-wang.vtu,$(W)/Hi$(h)/GA$(g)/gi.json,$(W)/Hi$(h)/GA$(g)/spangy.json))
+dirs      := $(foreach h,$(HI),$(foreach g,$(GA),$(call run,$(h))/GA$(g)))
+rows      := $(foreach h,$(HI),$(foreach g,$(GA),$(h),$(call run,$(h))/GA$(g)/surface-wang.vtu,$(call run,$(h))/GA$(g)/gi.json,$(call run,$(h))/GA$(g)/spangy.json))
 measures  := $(foreach d,$(dirs),$(d)/surface-wang.vtu $(d)/gi.json $(d)/spangy.json)
-vol_wang  := $(foreach h,$(filter $(VOL_HI),$(HI)),$(foreach g,$(GA),$(W)/Hi$(h)/GA$(g)/surface-wang.vtu))
+vol_wang  := $(foreach h,$(filter $(VOL_HI),$(HI)),$(foreach g,$(GA),$(call run,$(h))/GA$(g)/surface-wang.vtu))
 vol_tall  := $(vol_wang:%-wang.vtu=%-tallinen.vtu)
-morpho    := $(foreach h,$(HI),$(foreach g,$(filter $(MORPHO_GA),$(GA)),$(W)/Hi$(h)/GA$(g)/lateral.png))
+morpho    := $(foreach h,$(HI),$(foreach g,$(filter $(MORPHO_GA),$(GA)),$(call run,$(h))/GA$(g)/lateral.png))
 
 all: $(R)/table.csv $(R)/folding_power.md $(R)/volume_fit.json $(R)/morphology.png $(R)/runtimes.csv \
      $(R)/gi.png $(R)/b6_power.png $(R)/folding_power.png $(R)/summary.json
@@ -100,7 +102,7 @@ $(R)/folding_power.png: $(R)/table.csv pipelines/plots/by_thickness.gp
 $(R)/runtimes.csv: $(foreach d,$(dirs),$(d)/state.vtu)
 	@mkdir -p $(R)
 	@{ echo "Hi_mm,GA,seconds"; for h in $(HI); do for g in $(GA); do \
-	   echo "$$h,$$g,$$(tail -n1 $(W)/Hi$$h/GA$$g/seconds.txt)"; done; done; } > $@.tmp && mv $@.tmp $@
+	   echo "$$h,$$g,$$(tail -n1 $(W)/Hi$$h-s$$(echo $(foreach h,$(HI),$(h):$(call spacing,$(h))) | tr ' ' '\n' | grep "^$$h:" | cut -d: -f2)/GA$$g/seconds.txt)"; done; done; } > $@.tmp && mv $@.tmp $@
 
 $(R)/summary.json: $(R)/table.csv $(R)/runtimes.csv $(R)/volume_fit.json pipelines/paper/summary.sh
 	@pipelines/paper/summary.sh $(R)/table.csv $(R)/runtimes.csv $(R)/volume_fit.json \

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Collects run.json files into one CSV row per run, with relative errors
 # against the reference run of the same thickness: the finest surface spacing
-# at the default --dt-scale 1 and --density 0.01.
+# at --density 0.01 and --dt-scale 1 (or below, if the finest mesh needed a
+# smaller step). VARY (default 0.05): the spacing of the dt-scale variations.
 # Columns: family (spacing, dt-scale or density: the varied parameter), the
 # settings, H/a (initial cortical thickness over the model mesh spacing), cost,
 # measures at 29 and 34 GW, errors e_<measure>_<ga> = |x - x_ref| / |x_ref|
@@ -9,14 +10,17 @@
 # B4 + B5 + B6 with a band that N = 1500 eigenpairs do not reach counted 0.
 # Usage: collect.sh RUN.json...
 set -euo pipefail
-jq -s -r '
+jq -s -r --argjson vary "${VARY:-0.05}" '
   # A band the N eigenpairs do not reach (null) holds no computed power: 0.
   def b6: (.B6 // 0);
   def fold: .B4 + .B5 + b6;
   def rel(a; b): if b == 0 then null else ((a - b) / b | fabs) end;
-  def family: if .dt_scale != 1 then "dt-scale" elif .density != 0.01 then "density" else "spacing" end;
-  (map(select(.dt_scale == 1 and .density == 0.01)) | group_by(.hi_mm)
-   | map({key: (.[0].hi_mm | tostring), value: (min_by(.spacing))}) | from_entries) as $ref
+  def family: if .dt_scale != 1 and .spacing == $vary then "dt-scale"
+              elif .density != 0.01 then "density" else "spacing" end;
+  # Reference: the finest spacing at density 0.01 and dt-scale <= 1 (a finest
+  # mesh that needs a smaller step to stay stable still counts as finest).
+  (map(select(.dt_scale <= 1 and .density == 0.01)) | group_by(.hi_mm)
+   | map({key: (.[0].hi_mm | tostring), value: (min_by([.spacing, -.dt_scale]))}) | from_entries) as $ref
   | (["case", "family", "hi_mm", "spacing", "mesh_spacing", "h_over_a", "dt_scale", "density",
       "tets", "nodes", "steps34", "cpu29_s", "cpu34_s", "inverted34", "ref",
       "volume29", "gi29", "fold29", "b6_29", "volume34", "gi34", "fold34", "b6_34",
