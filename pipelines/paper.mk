@@ -108,4 +108,8 @@ $(R)/summary.json: $(R)/table.csv $(R)/runtimes.csv $(R)/volume_fit.json pipelin
 	@pipelines/paper/summary.sh $(R)/table.csv $(R)/runtimes.csv $(R)/volume_fit.json \
 	  "$(foreach h,$(HI),$(h):$(call spacing,$(h)))" > $@.tmp && mv $@.tmp $@
 
-.PHONY: all
+# States and their measures only (no tables): for running a subset of HI
+# side by side with other makes.
+measures: $(measures) $(morpho)
+
+.PHONY: all measures
