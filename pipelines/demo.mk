@@ -1,5 +1,6 @@
-# make demo: the built-in default brain, one thickness, 22 -> 34 GW in segments,
-# measured at every GA. States go to $(W) (large, not committed); tables,
+# make demo: the built-in default brain at a coarse resolution (mesh-prep's
+# default spacing 0.05: Hi/a = 0.86), one thickness, 22 -> 34 GW in
+# segments, measured at every GA. States go to $(W) (large, not committed); tables,
 # charts and pictures to $(R).
 include pipelines/common.mk
 .DEFAULT_GOAL := all
@@ -10,7 +11,11 @@ PICTURES  ?= 22 29 32 34
 W         ?= build/work/demo
 R         ?= results/demo
 PREP_OPTS ?=
-GROW_OPTS ?=
+# --dt-scale 3: on this mesh (spacing 0.05) the measures at 29 and 34 GW
+# agree with dt-scale 0.5 and 1 within 0.1% at a third of the cost, and the
+# stable limit there is about 11 (results/convergence/README.md,
+# results/stability/grow.md).
+GROW_OPTS ?= --dt-scale 3
 SPANGY_OPTS ?= --eigenpairs 1500
 Q         := --quiet --force
 
