@@ -12,7 +12,7 @@
 #include "cli.hpp"
 #include "convex_hull_area.hpp"
 #include "error.hpp"
-#include "mesh_io.hpp"
+#include "read_surface.hpp"
 #include "surface_measures.hpp"
 
 namespace foldkit::cli {
@@ -59,10 +59,8 @@ void usage(CLI::App& app) {
 
 void run() {
   check_output(opt.output);
-  const Mesh m = read_mesh(opt.input);
-  const std::string src = opt.input == "-" ? "stdin" : opt.input;
-  if (m.is_tet())
-    throw Error(src + ": is a tetrahedral mesh; run surface-extract to get its surface");
+  std::string src;
+  const Mesh m = read_surface(opt.input, &src);
   if (m.num_cells() == 0) throw Error(src + ": has no triangles");
   const Tris t = m.cells;
   // The hull of the vertices the triangles use: stray points would change it.

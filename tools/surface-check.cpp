@@ -7,7 +7,7 @@
 #include "atomic_file.hpp"
 #include "cli.hpp"
 #include "error.hpp"
-#include "mesh_io.hpp"
+#include "read_surface.hpp"
 #include "self_intersections.hpp"
 #include "surface_stats.hpp"
 
@@ -45,10 +45,8 @@ void usage(CLI::App& app) {
 
 void run() {
   check_output(opt.output);
-  const Mesh m = read_mesh(opt.input);
-  const std::string src = opt.input == "-" ? "stdin" : opt.input;
-  if (m.is_tet())
-    throw Error(src + ": is a tetrahedral mesh; run surface-extract to get its surface");
+  std::string src;
+  const Mesh m = read_surface(opt.input, &src);
   const Tris F = m.cells;
   const SurfaceStats s = with_context(src, [&] { return surface_stats(m.points, F); });
   const bool manifold = s.nonmanifold_edges == 0 && s.misoriented_edges == 0;
