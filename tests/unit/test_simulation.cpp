@@ -152,35 +152,33 @@ TEST(Simulation, HugeTimeStepFailsLoudly) {
   }
 }
 
+// The first step of s must stop with a numerical failure whose message
+// holds every one of `parts`.
+void expect_first_step_fails(const State& s, std::initializer_list<const char*> parts) {
+  Simulation sim(s, 0);
+  try {
+    sim.advance();
+    FAIL() << "no failure detected";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("numerical failure at step 0"), std::string::npos) << m;
+    for (const char* p : parts) EXPECT_NE(m.find(p), std::string::npos) << m;
+  }
+}
+
 // More than 1% of the tets inverted: the state is no longer a body. A mirror
 // image of the box inverts every tet (det F < 0), far beyond the limit.
 TEST(Simulation, InvertedTetsFailLoudly) {
   State s = box(3, 0.1, 7, 0.0);
   s.x.col(0) *= -1.0;
-  Simulation sim(s, 0);
-  try {
-    sim.advance();
-    FAIL() << "no failure detected";
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("inverted elements"), std::string::npos) << m;
-    EXPECT_NE(m.find("numerical failure at step 0"), std::string::npos) << m;
-  }
+  expect_first_step_fails(s, {"inverted elements"});
 }
 
-// A NaN position must stop the run, not propagate into the output.
+// A NaN velocity must stop the run, not propagate into the output.
 TEST(Simulation, NonFiniteValuesFailLoudly) {
   State s = box(3, 0.1, 8, 0.0);
   s.v(5, 1) = std::nan("");
-  Simulation sim(s, 0);
-  try {
-    sim.advance();
-    FAIL() << "no failure detected";
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("numerical failure at step"), std::string::npos) << m;
-    EXPECT_NE(m.find("= inf exceeds the limit"), std::string::npos) << m;
-  }
+  expect_first_step_fails(s, {"= inf exceeds the limit"});
 }
 
 TEST(Simulation, RejectsInconsistentState) {
