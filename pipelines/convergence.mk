@@ -92,7 +92,7 @@ $(R)/speed_accuracy.png: $(R)/runs.csv pipelines/convergence/speed_accuracy.gp
 	@gnuplot -e "runs='$(R)/runs.csv'; out='$@.tmp.png'" pipelines/convergence/speed_accuracy.gp && mv $@.tmp.png $@
 
 $(R)/convergence.md: $(R)/runs.csv pipelines/convergence/table.sh
-	@pipelines/convergence/table.sh $(R)/runs.csv > $@.tmp && mv $@.tmp $@
+	@VARY=$(VARY_SPACING) pipelines/convergence/table.sh $(R)/runs.csv > $@.tmp && mv $@.tmp $@
 
 # Fold positions: the Hi 2.48 mm ladder at 34 GW side by side, one scale.
 LADDER_PNGS := $(foreach s,$(LADDER_2.48),$(W)/H2.48_s$(s)/lateral34.png)
