@@ -95,9 +95,10 @@ $(R)/convergence.md: $(R)/runs.csv pipelines/convergence/table.sh
 	@VARY=$(VARY_SPACING) pipelines/convergence/table.sh $(R)/runs.csv > $@.tmp && mv $@.tmp $@
 
 # Fold positions: the Hi 2.48 mm ladder at 34 GW side by side, one scale.
-LADDER_PNGS := $(foreach s,$(LADDER_2.48),$(W)/H2.48_s$(s)/lateral34.png)
+LADDER_CASES := $(filter-out $(FAILED),$(call ladder_cases,2.48)) $(FINE_EXTRA)
+LADDER_PNGS := $(LADDER_CASES:%=$(W)/%/lateral34.png)
 $(R)/ladder_GA34.png: $(LADDER_PNGS) $(BIN)/montage
-	@$(BIN)/montage $(LADDER_PNGS) --columns 4 $(foreach s,$(LADDER_2.48),--label "spacing $(s)") \
+	@$(BIN)/montage $(LADDER_PNGS) --columns 4 $(foreach c,$(LADDER_CASES),--label "$(subst _, ,$(c))") \
 	  --title "Hi 2.48 mm at 34 GW, lateral view: surface spacing ladder" $(Q) -o $@
 $(W)/%/lateral34.png: $(W)/%/surf34.vtu $(BIN)/render
 	@$(BIN)/render $< --view lateral --width 640 --height 420 --fixed-scale 0.25 $(Q) -o $@

@@ -12,9 +12,11 @@ NR == 1 { for (i = 1; i <= NF; i++) { gsub(/"/, "", $i); c[$i] = i }; next }
 { gsub(/"/, ""); n++; for (i = 1; i <= NF; i++) v[n, i] = $i
   h = $c["hi_mm"]; if (!(h in seen)) { seen[h] = 1; his[++nh] = h } }
 END {
-  print "Errors in % against the reference run of the same Hi (finest spacing, dt-scale 1,"
-  print "density 0.01). CPU s: mesh-prep + grow 22 -> 34 GW, one thread. H/a: initial"
-  print "cortical thickness over the mesh spacing a. gix: GI - 1."
+  print "Errors in % against the reference run of the same Hi (finest spacing, density 0.01,"
+  print "dt-scale 1, or below where the finest mesh needed it). CPU s: mesh-prep + grow"
+  print "22 -> 34 GW, one thread. H/a: initial cortical thickness over the mesh spacing a."
+  print "gix: GI - 1. -: not computable (B6 is 0 in the reference: N = 1500 eigenpairs do not"
+  print "reach band 6 on its surface)."
   for (k = 1; k <= nh; k++) {
     h = his[k]
     printf "\n### Hi = %s mm\n\n", h
