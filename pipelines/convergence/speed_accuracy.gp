@@ -26,7 +26,7 @@ set label 1 "5%" at graph 0.01, first 0.06 tc rgb "#d62728"
 set multiplot layout 2,2 title "Default brain grown to 34 GW: error against cost" font "sans,14"
 do for [k=1:4] {
   if (k == 4) {
-    set label 2 "Hi 1.48 and 2.48 mm: their reference surfaces (GI 1.65-1.72)\nhold no band 6 with N = 1500 eigenpairs (B6 = 0), so no error" at graph 0.33, graph 0.33 front font "sans,10"
+    set label 2 "Hi 1.48 and 2.48 mm: their reference surfaces (GI 1.65-1.72)\nhold no band 6 with N = 1500 eigenpairs (B6 = 0), so no error" at graph 0.04, graph 0.5 front font "sans,10"
   }
   c = word("29 30 32 33", k) + 0
   set title sprintf("%s at 34 GW", k == 1 ? "brain volume" : k == 2 ? "GI" : k == 3 ? "folding power B4+B5+B6" : "B6 power")
