@@ -17,7 +17,11 @@ MORPHO_GA ?= 29 32 34 36 40
 W      ?= build/work/paper
 R      ?= results/paper
 Q      := --quiet --force
-SPANGY_OPTS ?= --eigenpairs 1500
+# N = 1700, not the study's 1500: on this brain lambda_1500 / lambda_1 is
+# 977-1065 depending on the mesh (P1 eigenvalues converge from above), so
+# band 6 (from 1024 lambda_1) exists at N = 1500 only on coarse surfaces;
+# at 1700 every surface holds the start of band 6 (results/paper/README.md).
+SPANGY_OPTS ?= --eigenpairs 1700
 
 # Mesh resolution per thickness: surface spacing a = Hi / CORTEX_ELEMENTS
 # (model units, 1 unit = 59 mm), i.e. CORTEX_ELEMENTS elements across the
