@@ -17,18 +17,32 @@ override CXXFLAGS += -std=c++20 -Wall -Wextra -fopenmp -MMD -MP
 override CPPFLAGS += -Ilib -isystem /usr/include/eigen3 -DFOLDKIT_VERSION='"$(VERSION)"'
 LDLIBS   := -lgsl -lgslcblas -larpack -lcholmod -lz -lgmp -lmpfr -fopenmp
 
-LIB_SRC  := $(filter-out lib/tool_main.cpp,$(wildcard lib/*.cpp))
+# lib/<layer>/*.cpp (docs/design.md section 1); tool_main.cpp holds main()
+# and is linked into the tools only.
+MAIN_SRC := lib/core/tool_main.cpp
+MAIN_OBJ := $(BUILD)/lib/core/tool_main.o
+LIB_SRC  := $(filter-out $(MAIN_SRC),$(wildcard lib/*/*.cpp))
 LIB_OBJ  := $(LIB_SRC:%.cpp=$(BUILD)/%.o)
 LIBA     := $(BUILD)/libfoldkit.a
 TOOLS    := $(basename $(notdir $(wildcard tools/*.cpp)))
 BINS     := $(TOOLS:%=$(BUILD)/bin/%)
+TOOL_OBJ := $(TOOLS:%=$(BUILD)/tools/%.o)
+# Test fixtures (tests/support): linked into unit tests and benchmarks, never
+# into the product library.
+SUPPORT_OBJ := $(patsubst %.cpp,$(BUILD)/%.o,$(wildcard tests/support/*.cpp))
 UNIT_SRC := $(wildcard tests/unit/*.cpp)
 UNITS    := $(UNIT_SRC:tests/unit/%.cpp=$(BUILD)/unit/%)
+UNIT_OBJ := $(UNIT_SRC:%.cpp=$(BUILD)/%.o)
 BENCH_SRC:= $(wildcard tests/bench/*.cpp)
 BENCHES  := $(BENCH_SRC:tests/bench/%.cpp=$(BUILD)/bench/%)
+BENCH_OBJ:= $(BENCH_SRC:%.cpp=$(BUILD)/%.o)
 
-.PHONY: all tools tests-build test bench demo paper deps clean format
+.PHONY: all tools tests-build test bench demo paper deps clean format check-layers
 .DELETE_ON_ERROR:
+# The objects of tools, tests and benchmarks are built by chained pattern
+# rules, which make would otherwise treat as intermediate and delete after
+# linking (so the next make recompiled them all). Keep them.
+.SECONDARY: $(TOOL_OBJ) $(MAIN_OBJ) $(UNIT_OBJ) $(BENCH_OBJ) $(SUPPORT_OBJ)
 
 all: tools
 tools: $(BINS)
@@ -39,30 +53,33 @@ $(BUILD)/%.o: %.cpp
 	@echo "CXX $<"
 	@scripts/compile.sh $@ $< $(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
 
+# Tests and benchmarks reach their fixtures as "support/...".
+$(BUILD)/tests/%.o: override CPPFLAGS += -Itests
+
 # spangy's shift-invert solves: CHOLMOD's supernodal LDL^T is 2.5x faster per
-# solve than Eigen's simplicial one on a 41k-vertex cortex (lib/sparse_ldlt.cpp).
-$(BUILD)/lib/sparse_ldlt.o: override CPPFLAGS += -DFOLDKIT_CHOLMOD=1
+# solve than Eigen's simplicial one on a 41k-vertex cortex (lib/spectral/sparse_ldlt.cpp).
+$(BUILD)/lib/spectral/sparse_ldlt.o: override CPPFLAGS += -DFOLDKIT_CHOLMOD=1
 
 # GCC 12 false positives at -O3: -Wrestrict on std::string concatenation
 # (GCC bug 105329) and -Wmaybe-uninitialized inside Eigen's AVX-512 packet
 # reductions. Silenced for these two files only.
-$(BUILD)/lib/mesh_compare.o: override CXXFLAGS += -Wno-restrict
-$(BUILD)/lib/volume_fit.o: override CXXFLAGS += -Wno-maybe-uninitialized
+$(BUILD)/lib/compare/mesh_compare.o: override CXXFLAGS += -Wno-restrict
+$(BUILD)/lib/measure/volume_fit.o: override CXXFLAGS += -Wno-maybe-uninitialized
 
 $(LIBA): $(LIB_OBJ)
 	@flock $@.lock sh -c 'rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@'
 
-$(BUILD)/bin/%: $(BUILD)/tools/%.o $(BUILD)/lib/tool_main.o $(LIBA)
+$(BUILD)/bin/%: $(BUILD)/tools/%.o $(MAIN_OBJ) $(LIBA)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS) $< $(BUILD)/lib/tool_main.o $(LIBA) $(LDLIBS) -o $@
+	$(CXX) $(CXXFLAGS) $< $(MAIN_OBJ) $(LIBA) $(LDLIBS) -o $@
 
-$(BUILD)/unit/%: $(BUILD)/tests/unit/%.o $(LIBA)
+$(BUILD)/unit/%: $(BUILD)/tests/unit/%.o $(SUPPORT_OBJ) $(LIBA)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS) $< $(LIBA) -lgtest -lgtest_main -pthread $(LDLIBS) -o $@
+	$(CXX) $(CXXFLAGS) $< $(SUPPORT_OBJ) $(LIBA) -lgtest -lgtest_main -pthread $(LDLIBS) -o $@
 
-$(BUILD)/bench/%: $(BUILD)/tests/bench/%.o $(LIBA)
+$(BUILD)/bench/%: $(BUILD)/tests/bench/%.o $(SUPPORT_OBJ) $(LIBA)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS) $< $(LIBA) -lbenchmark -pthread $(LDLIBS) -o $@
+	$(CXX) $(CXXFLAGS) $< $(SUPPORT_OBJ) $(LIBA) -lbenchmark -pthread $(LDLIBS) -o $@
 
 deps:
 	@scripts/deps.sh
@@ -89,9 +106,13 @@ paper:
 	@$(MAKE) --no-print-directory -f pipelines/paper.mk BIN=$(abspath $(BUILD)/bin)
 
 format:
-	clang-format -i lib/*.hpp lib/*.cpp tools/*.cpp tests/unit/*.cpp tests/bench/*.cpp
+	clang-format -i lib/*/*.hpp lib/*/*.cpp tools/*.cpp tests/unit/*.cpp tests/unit/*.hpp tests/support/*.[ch]pp tests/bench/*.cpp
+
+# The include graph against the layer order (also run by make test).
+check-layers:
+	@scripts/check-layers.sh
 
 clean:
 	rm -rf $(BUILD)
 
--include $(LIB_OBJ:.o=.d) $(BINS:$(BUILD)/bin/%=$(BUILD)/tools/%.d) $(UNITS:$(BUILD)/unit/%=$(BUILD)/tests/unit/%.d) $(BUILD)/lib/tool_main.d $(BENCHES:$(BUILD)/bench/%=$(BUILD)/tests/bench/%.d)
+-include $(LIB_OBJ:.o=.d) $(TOOL_OBJ:.o=.d) $(MAIN_OBJ:.o=.d) $(UNIT_OBJ:.o=.d) $(BENCH_OBJ:.o=.d) $(SUPPORT_OBJ:.o=.d)

@@ -1,4 +1,4 @@
-// gi: 3D gyrification index of a surface = area / convex-hull area (DESIGN
+// gi: 3D gyrification index of a surface = area / convex-hull area (docs/design.md
 // section 5). Thin adapter over lib/surface_measures and lib/convex_hull_area.
 #include <algorithm>
 #include <array>
@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "atomic_file.hpp"
-#include "cli.hpp"
-#include "convex_hull_area.hpp"
-#include "error.hpp"
-#include "read_surface.hpp"
-#include "surface_measures.hpp"
+#include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/read_surface.hpp"
+#include "measure/convex_hull_area.hpp"
+#include "mesh/surface_measures.hpp"
 
 namespace foldkit::cli {
 
@@ -38,7 +38,8 @@ constexpr double kMinExtent = 1e-50, kMaxExtent = 1e50;  // as in the message
 }  // namespace
 
 ToolSpec spec() {
-  return {"gi", "3D gyrification index: surface area / convex hull area",
+  return {"gi",
+          "3D gyrification index: surface area / convex hull area",
           "Reads a triangle surface (.vtu .vtk .gii .stl .off, or - for stdin, format sniffed), "
           "computes its area and the area of the convex hull of its vertices (CGAL "
           "convex_hull_3), and prints GI = area / hull area. Never clamped: smooth shapes give "
@@ -46,19 +47,19 @@ ToolSpec spec() {
           "surface-extract and cortical GIFTI surfaces). GA is taken from field data when "
           "present (null otherwise).\n\n"
           "--format line prints one line: gi=... area_mm2=... hull_area_mm2=... vertices=... "
-          "GA=..."};
+          "GA=...",
+          {kStudy}};
 }
 
 void usage(CLI::App& app) {
   app.add_option("SURFACE", opt.input, "triangle surface; - = stdin")->required();
-  app.add_option("-o,--output", opt.output, "result file; - = stdout")->capture_default_str();
+  add_output(app, "-o,--output", opt.output, "result file; - = stdout")->capture_default_str();
   app.add_option("--format", opt.format, "json | line")
       ->check(CLI::IsMember({"json", "line"}))
       ->capture_default_str();
 }
 
 void run() {
-  check_output(opt.output);
   std::string src;
   const Mesh m = read_surface(opt.input, &src);
   if (m.num_cells() == 0) throw Error(src + ": has no triangles");

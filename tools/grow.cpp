@@ -1,5 +1,5 @@
 // grow: one integration segment of the growth model, state at GA a -> state
-// at GA b (DESIGN section 4). Thin adapter over lib/simulation.hpp.
+// at GA b (docs/design.md section 4). Thin adapter over lib/model/simulation.hpp.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,16 +9,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
-#include "boundary.hpp"
-#include "cli.hpp"
-#include "contact.hpp"
-#include "error.hpp"
-#include "growth_schedule.hpp"
-#include "progress.hpp"
-#include "simulation.hpp"
-#include "state.hpp"
-#include "tet_stability.hpp"
+#include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "io/state_io.hpp"
+#include "mesh/boundary.hpp"
+#include "model/contact.hpp"
+#include "model/growth_schedule.hpp"
+#include "model/simulation.hpp"
+#include "model/state.hpp"
+#include "model/tet_stability.hpp"
 
 namespace foldkit::cli {
 
@@ -221,9 +222,11 @@ StabilityReport check_stability(const State& s, bool first) {
 
 ToolSpec spec() {
   return {
-      "grow", "integrate the brain growth model from the state's GA to --to-ga",
+      "grow",
+      "integrate the brain growth model from the state's GA to --to-ga",
       "Reads a state .vtu (from mesh-prep or an earlier grow) and writes the state at "
-      "--to-ga. Model units are dimensionless (DESIGN section 4); thicknesses are given in mm "
+      "--to-ga. Model units are dimensionless (docs/design.md section 4); thicknesses are given in "
+      "mm "
       "and converted with 59 mm per model unit (the BLL at 22 GW). Model parameters are set "
       "by the first segment and stored in the state; later segments must agree (or pass "
       "--override-params). Time runs on a global grid t_n = n dt, the output holds the step "
@@ -235,7 +238,8 @@ ToolSpec spec() {
       "up, given the mesh's thinnest tet and node, is refused (exit 1, naming them); on the first "
       "segment grow warns for a dt-scale above the stable one estimated from the thinnest "
       "tet and node, for an initial thickness below 0.5 mesh spacings, for contact already "
-      "active at the start, and for a contact stiffness below 1 or times dt-scale^2 above 300."};
+      "active at the start, and for a contact stiffness below 1 or times dt-scale^2 above 300.",
+      {kTallinen2016, kStudy}};
 }
 
 void usage(CLI::App& app) {
@@ -243,7 +247,7 @@ void usage(CLI::App& app) {
   app.add_option("--to-ga", opt.to_ga, "target gestational age, weeks, in [22, 44]")
       ->required()
       ->check(CLI::Range(kGaMin, kGaMax));
-  app.add_option("-o,--output", opt.output, "output state .vtu ('-' = stdout)")->required();
+  add_output(app, "-o,--output", opt.output, "output state .vtu ('-' = stdout)")->required();
   const ModelParams d;
   opt.given = d;
   opt.o_thick = app.add_option("--thickness-mm", opt.thickness_mm,
@@ -283,22 +287,19 @@ void usage(CLI::App& app) {
           ->capture_default_str();
   app.add_flag("--override-params", opt.override_params,
                "allow options that differ from the parameters stored in the state");
-  app.add_option("--log", opt.log,
-                 "CSV of step, t, GA, kinetic and elastic energy, max displacement, inverted "
-                 "tets, contact pairs (written as the run goes)");
-  app.add_option("--report", opt.report,
-                 "JSON summary of the segment: GA and steps from/to, dt, tets, nodes, wall "
-                 "seconds, ns per tet-step, inverted tets, thinnest tet and node (over a), "
-                 "estimated stable dt-scale and refusal bound (written after the state)");
+  add_output(app, "--log", opt.log,
+             "CSV of step, t, GA, kinetic and elastic energy, max displacement, inverted "
+             "tets, contact pairs (written as the run goes)");
+  add_output(app, "--report", opt.report,
+             "JSON summary of the segment: GA and steps from/to, dt, tets, nodes, wall "
+             "seconds, ns per tet-step, inverted tets, thinnest tet and node (over a), "
+             "estimated stable dt-scale and refusal bound (written after the state)");
   app.add_option("--log-every", opt.log_every, "log every N global steps")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 }
 
 void run() {
-  check_output(opt.output);
-  if (!opt.log.empty()) check_output(opt.log);
-  if (!opt.report.empty()) check_output(opt.report);
   State s = read_state(opt.input);
   const bool first = !s.params_set;
   apply_params(s);

@@ -2,10 +2,10 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "atomic_file.hpp"
-#include "cli.hpp"
-#include "error.hpp"
-#include "json_compare.hpp"
+#include "compare/json_compare.hpp"
+#include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
 
 namespace foldkit::cli {
 

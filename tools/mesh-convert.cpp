@@ -1,9 +1,9 @@
 // mesh-convert: converts a mesh between the formats foldkit reads and writes.
 #include <iostream>
 
-#include "cli.hpp"
-#include "error.hpp"
-#include "mesh_io.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/mesh_io.hpp"
 
 namespace foldkit::cli {
 namespace {
@@ -22,7 +22,7 @@ ToolSpec spec() {
 
 void usage(CLI::App& app) {
   app.add_option("INPUT", g_input, "input mesh file ('-' = stdin)")->required();
-  app.add_option("-o,--output", g_output, "output mesh file ('-' = stdout)")->required();
+  add_output(app, "-o,--output", g_output, "output mesh file ('-' = stdout)")->required();
   app.add_option("--format", g_format,
                  "output format (vtu, vtk, gii, mesh, stl, off); default: by extension")
       ->capture_default_str();
@@ -30,7 +30,6 @@ void usage(CLI::App& app) {
 }
 
 void run() {
-  check_output(g_output);
   Mesh m = read_mesh(g_input);
   if (g_summary)
     std::cerr << m.num_points() << " points " << m.num_cells() << " cells "

@@ -4,11 +4,11 @@
 #include <sstream>
 #include <string_view>
 
-#include "atomic_file.hpp"
-#include "cli.hpp"
-#include "error.hpp"
-#include "mesh_compare.hpp"
-#include "mesh_io.hpp"
+#include "compare/mesh_compare.hpp"
+#include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/mesh_io.hpp"
 
 namespace foldkit::cli {
 

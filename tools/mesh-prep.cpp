@@ -1,4 +1,4 @@
-// mesh-prep: the reference state of a growth run at GA 22 (DESIGN section 4)
+// mesh-prep: the reference state of a growth run at GA 22 (docs/design.md section 4)
 // from the built-in default brain, a closed surface or a tet mesh.
 #include <chrono>
 #include <cstdio>
@@ -7,18 +7,19 @@
 #include <sstream>
 #include <vector>
 
-#include "atomic_file.hpp"
-#include "check_closed_surface.hpp"
-#include "cli.hpp"
-#include "default_brain.hpp"
-#include "error.hpp"
-#include "growth_schedule.hpp"
-#include "mesh_io.hpp"
-#include "mesh_quality.hpp"
-#include "prepare_state.hpp"
-#include "progress.hpp"
-#include "state.hpp"
-#include "tetrahedralise.hpp"
+#include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "io/mesh_io.hpp"
+#include "io/state_io.hpp"
+#include "mesh/check_closed_surface.hpp"
+#include "mesh/mesh_quality.hpp"
+#include "meshing/default_brain.hpp"
+#include "meshing/prepare_state.hpp"
+#include "meshing/tetrahedralise.hpp"
+#include "model/growth_schedule.hpp"
+#include "model/state.hpp"
 
 namespace foldkit::cli {
 namespace {
@@ -57,10 +58,11 @@ int parse_axis(const std::string& a) {
 }  // namespace
 
 ToolSpec spec() {
-  return {"mesh-prep", "prepare the reference state of a growth run at GA 22",
+  return {"mesh-prep",
+          "prepare the reference state of a growth run at GA 22",
           "With no INPUT: the built-in default 22-week brain (two fused lissencephalic "
           "hemispheres with a shallow interhemispheric groove, flattened base, narrower frontal "
-          "pole; BLL 59 mm, about 58 ml; lib/default_brain.hpp), meshed with CGAL Mesh_3. "
+          "pole; BLL 59 mm, about 58 ml; lib/meshing/default_brain.hpp), meshed with CGAL Mesh_3. "
           "INPUT a closed surface (.vtu .vtk .gii .stl .off): checked (closed, 2-manifold, one "
           "component, no self-intersection) and meshed the same way. INPUT a tet mesh (.vtu, "
           ".mesh): used as is after orientation repair.\n"
@@ -73,12 +75,13 @@ ToolSpec spec() {
           "model units long, so at its zoom to BLL 59 mm one model unit is about 29.5 mm of the "
           "output surface: the published convention, kept as is.)\n"
           "Input surfaces are in their own units; spacings are converted with the surface's "
-          "largest half-extent (model = input / maxd)."};
+          "largest half-extent (model = input / maxd).",
+          {kTallinen2016, kStudy}};
 }
 
 void usage(CLI::App& app) {
   app.add_option("INPUT", g_input, "closed surface or tet mesh; none: the built-in default brain");
-  app.add_option("-o,--output", g_output, "state .vtu to write ('-' = stdout)")->required();
+  add_output(app, "-o,--output", g_output, "state .vtu to write ('-' = stdout)")->required();
   g_opt_half = app.add_flag(
       "--half", g_half, "default brain: one hemisphere (the left, +y) instead of the whole brain");
   g_opt_surface =
@@ -126,17 +129,12 @@ void usage(CLI::App& app) {
   app.add_option("--midplane-offset", g_midplane_offset,
                  "INPUT with --hemispheres 2: midplane position along its axis, model units")
       ->capture_default_str();
-  app.add_option("--report", g_report,
-                 "also write the summary as JSON to this file ('-' = stdout)");
+  add_output(app, "--report", g_report,
+             "also write the summary as JSON to this file ('-' = stdout)");
 }
 
 void run() {
   const auto start = std::chrono::steady_clock::now();
-  check_output(g_output);
-  if (!g_report.empty()) {
-    if (g_report == g_output) throw UsageError("--report and -o name the same file");
-    check_output(g_report);
-  }
   if (!g_input.empty() && g_half) throw UsageError("--half applies to the default brain only");
   const int axis = parse_axis(g_midplane_axis);
 

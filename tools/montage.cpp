@@ -2,11 +2,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bitmap_font.hpp"
-#include "cli.hpp"
-#include "error.hpp"
-#include "png_read.hpp"
-#include "png_write.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "render/bitmap_font.hpp"
+#include "render/png_read.hpp"
+#include "render/png_write.hpp"
 
 namespace foldkit::cli {
 
@@ -36,7 +36,7 @@ ToolSpec spec() {
 
 void usage(CLI::App& app) {
   app.add_option("inputs", inputs, "PNG images, row by row")->required();
-  app.add_option("-o,--output", output, "output PNG ('-' = stdout)")->required();
+  add_output(app, "-o,--output", output, "output PNG ('-' = stdout)")->required();
   app.add_option("--cols,--columns", cols,
                  "columns of the grid (default: number of --col-label, else all in one row)")
       ->check(CLI::Range(1, 1000));
@@ -56,7 +56,6 @@ void usage(CLI::App& app) {
 }
 
 void run() {
-  check_output(output);
   const Rgb bg = parse_hex(background);
   const int n = static_cast<int>(inputs.size());
   const int nc = cols > 0 ? cols : (!col_labels.empty() ? static_cast<int>(col_labels.size()) : n);

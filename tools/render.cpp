@@ -3,14 +3,14 @@
 #include <cmath>
 #include <sstream>
 
-#include "bitmap_font.hpp"
-#include "boundary.hpp"
-#include "cli.hpp"
-#include "colormap.hpp"
-#include "error.hpp"
-#include "mesh_io.hpp"
-#include "png_write.hpp"
-#include "rasterise.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/mesh_io.hpp"
+#include "mesh/boundary.hpp"
+#include "render/bitmap_font.hpp"
+#include "render/colormap.hpp"
+#include "render/png_write.hpp"
+#include "render/rasterise.hpp"
 
 namespace foldkit::cli {
 
@@ -71,7 +71,7 @@ ToolSpec spec() {
 
 void usage(CLI::App& app) {
   app.add_option("input", input, "surface or tet mesh to draw ('-' = stdin)")->required();
-  app.add_option("-o,--output", output, "output PNG ('-' = stdout)")->required();
+  add_output(app, "-o,--output", output, "output PNG ('-' = stdout)")->required();
   app.add_option("--view", view_name,
                  "camera preset: lateral medial dorsal ventral frontal occipital")
       ->capture_default_str();
@@ -129,7 +129,6 @@ void usage(CLI::App& app) {
 }
 
 void run() {
-  check_output(output);
   const View view = parse_view(view_name);
   const Axes axes = parse_axes(axes_name);
   const Rgb bg = parse_color(background, "--background");

@@ -1,13 +1,14 @@
 // scene-slab: writes the state of a slab with a growing film on top, for the
 // validation of the growth model against thin-film wrinkling and creasing
-// (lib/slab_scene.hpp, results/validation/README.md).
+// (lib/model/slab_scene.hpp, results/validation/README.md).
 #include <cmath>
 #include <string>
 
-#include "cli.hpp"
-#include "error.hpp"
-#include "slab_scene.hpp"
-#include "state.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/state_io.hpp"
+#include "model/slab_scene.hpp"
+#include "model/state.hpp"
 
 namespace foldkit::cli {
 
@@ -21,7 +22,8 @@ struct Options {
 }  // namespace
 
 ToolSpec spec() {
-  return {"scene-slab", "state of a slab with a growing top film (validation scene)",
+  return {"scene-slab",
+          "state of a slab with a growing top film (validation scene)",
           "Writes a grow state .vtu: a box of nx x ny x nz cubic cells of edge a (model "
           "units), each split into 6 positive tets; x is the wrinkling direction, y the "
           "plane-strain direction, z up. distance_to_surface is the depth below the top face, "
@@ -33,11 +35,12 @@ ToolSpec spec() {
           "--growth-normal sets tet_normal (grow does not grow along it): z grows the film in "
           "x and y (biaxial, as the brain's cortex), y grows it in x and z (uniaxial "
           "plane-strain compression under the constraints, the loading of the analytic "
-          "results)."};
+          "results).",
+          {kTallinen2016, kAllen1969}};
 }
 
 void usage(CLI::App& app) {
-  app.add_option("-o,--output", opt.output, "output state .vtu ('-' = stdout)")->required();
+  add_output(app, "-o,--output", opt.output, "output state .vtu ('-' = stdout)")->required();
   app.add_option("--nx", opt.p.nx, "cells along x (wrinkling direction)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -61,7 +64,6 @@ void usage(CLI::App& app) {
 }
 
 void run() {
-  check_output(opt.output);
   opt.p.growth_normal_axis = opt.normal == "x" ? 0 : opt.normal == "y" ? 1 : 2;
   const State s = slab_scene(opt.p);
   write_state(s, opt.output);

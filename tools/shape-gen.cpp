@@ -4,10 +4,10 @@
 #include <cmath>
 #include <string>
 
-#include "cli.hpp"
-#include "error.hpp"
-#include "icosphere.hpp"
-#include "mesh_io.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/mesh_io.hpp"
+#include "mesh/icosphere.hpp"
 
 namespace foldkit::cli {
 
@@ -48,7 +48,7 @@ void usage(CLI::App& app) {
   app.add_option("SHAPE", opt.shape, "shape to make")
       ->required()
       ->check(CLI::IsMember({"icosphere"}));
-  app.add_option("-o,--output", opt.output, "surface file (.vtu .vtk .gii .stl .off)")->required();
+  add_output(app, "-o,--output", opt.output, "surface file (.vtu .vtk .gii .stl .off)")->required();
   app.add_option("--subdivisions", opt.subdivisions, "icosahedron subdivisions (0..9)")
       ->check(CLI::Range(0, 9))
       ->capture_default_str();
@@ -65,7 +65,6 @@ void usage(CLI::App& app) {
 }
 
 void run() {
-  check_output(opt.output);
   if (std::abs(opt.bump_m) > opt.bump_l)
     throw UsageError("--bump-m " + std::to_string(opt.bump_m) +
                      " outside -L..L (L = " + std::to_string(opt.bump_l) + ")");

@@ -1,5 +1,5 @@
 // spangy: spectral analysis of gyrification (Germanaud et al. 2012) of a
-// closed surface, as slam does it (DESIGN section 5, issue 5). Thin adapter:
+// closed surface, as slam does it (docs/design.md section 5, issue 5). Thin adapter:
 // lib/surface_check, mean_curvature, zscore_clip, laplace_beltrami,
 // eigen_solve, spectrum_bands, eigenpairs_file, spangy_memory.
 // GCC 12 false positive inside Eigen AVX-512 GEMM kernels.
@@ -13,20 +13,20 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
-#include "cli.hpp"
-#include "eigen_solve.hpp"
-#include "eigenpairs_file.hpp"
-#include "error.hpp"
-#include "laplace_beltrami.hpp"
-#include "mean_curvature.hpp"
-#include "mesh_io.hpp"
-#include "progress.hpp"
-#include "spangy_memory.hpp"
-#include "spectrum_bands.hpp"
-#include "surface_check.hpp"
-#include "surface_measures.hpp"
-#include "zscore_clip.hpp"
+#include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "io/eigenpairs_file.hpp"
+#include "io/mesh_io.hpp"
+#include "measure/zscore_clip.hpp"
+#include "mesh/surface_check.hpp"
+#include "mesh/surface_measures.hpp"
+#include "spectral/eigen_solve.hpp"
+#include "spectral/laplace_beltrami.hpp"
+#include "spectral/mean_curvature.hpp"
+#include "spectral/spangy_memory.hpp"
+#include "spectral/spectrum_bands.hpp"
 
 namespace foldkit::cli {
 
@@ -82,7 +82,8 @@ using json = nlohmann::ordered_json;
 }  // namespace
 
 ToolSpec spec() {
-  return {"spangy", "spectral analysis of gyrification: band powers of mean curvature",
+  return {"spangy",
+          "spectral analysis of gyrification: band powers of mean curvature",
           "Decomposes the mean curvature H of a closed, connected triangle surface (.vtu .vtk "
           ".gii .stl .off) on the eigenfunctions of its Laplace-Beltrami operator (P1 FEM "
           "cotangent stiffness and consistent mass matrix, N smallest eigenpairs by ARPACK "
@@ -103,19 +104,20 @@ ToolSpec spec() {
           "neck mode: lambda_1 A / (8 pi) below 0.25 with lambda_2 / lambda_1 above 5, or below "
           "0.05) unless --allow-pinched.\n\n"
           "--vertex-out writes the surface with point data mean_curvature, dominant_band "
-          "(Int32, +k on H > 0, -k on H <= 0) and band_0, band_1, ... (band syntheses of H)."};
+          "(Int32, +k on H > 0, -k on H <= 0) and band_0, band_1, ... (band syntheses of H).",
+          {kGermanaud2012, kStudy}};
 }
 
 void usage(CLI::App& app) {
   app.add_option("SURFACE", opt.input, "closed triangle surface (mm); - = stdin")->required();
-  app.add_option("-o,--output", opt.output, "JSON result; - = stdout")->capture_default_str();
+  add_output(app, "-o,--output", opt.output, "JSON result; - = stdout")->capture_default_str();
   app.add_option("--eigenpairs", opt.eigenpairs,
                  "number N of Laplace-Beltrami eigenpairs (below the vertex count)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--vertex-out", opt.vertex_out,
-                 "surface .vtu with mean_curvature, dominant_band, band_k point data");
-  app.add_option("--eigen-out", opt.eigen_out, "save the eigenpairs (binary) to this file");
+  add_output(app, "--vertex-out", opt.vertex_out,
+             "surface .vtu with mean_curvature, dominant_band, band_k point data");
+  add_output(app, "--eigen-out", opt.eigen_out, "save the eigenpairs (binary) to this file");
   app.add_option("--eigen-in", opt.eigen_in,
                  "reuse eigenpairs saved by --eigen-out for this same mesh (skips the solve)");
   app.add_option("--curvature", opt.curvature,
@@ -147,9 +149,6 @@ void usage(CLI::App& app) {
 void run() {
   // Dense products single-threaded: the same bytes for any --threads.
   Eigen::setNbThreads(1);
-  check_output(opt.output);
-  if (!opt.vertex_out.empty()) check_output(opt.vertex_out);
-  if (!opt.eigen_out.empty()) check_output(opt.eigen_out);
   if (!opt.eigen_in.empty() && !opt.eigen_out.empty())
     throw UsageError("--eigen-in and --eigen-out together: nothing new to save");
   const auto t_all = Clock::now();

@@ -1,8 +1,8 @@
 // study-table: gathers per-state measurements into the pipelines' tables.
-#include "atomic_file.hpp"
-#include "cli.hpp"
-#include "error.hpp"
-#include "study_table.hpp"
+#include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "measure/study_table.hpp"
 
 #include <iostream>
 #include <sstream>
@@ -15,25 +15,25 @@ std::string g_csv, g_markdown, g_folding;
 namespace foldkit::cli {
 
 ToolSpec spec() {
-  return {"study-table", "collect volume, BLL, GI and band powers of many states into tables",
+  return {"study-table",
+          "collect volume, BLL, GI and band powers of many states into tables",
           "Each ROW is HI_MM,SURFACE,GI_JSON,SPANGY_JSON: the initial thickness in mm, the\n"
           "surface written by surface-extract (GA, volume_ml and bll_mm are read from its\n"
           "field data), and the outputs of gi and spangy for it. Prints a text table on\n"
-          "stdout; --csv, --markdown and --folding-table write files."};
+          "stdout; --csv, --markdown and --folding-table write files.",
+          {kStudy, kGermanaud2012}};
 }
 
 void usage(CLI::App& app) {
   app.add_option("rows", g_rows, "HI_MM,SURFACE,GI_JSON,SPANGY_JSON per state")->required();
-  app.add_option("--csv", g_csv, "write all columns as CSV");
-  app.add_option("--markdown", g_markdown, "write the table as Markdown");
-  app.add_option("--folding-table", g_folding,
-                 "write B4+B5+B6 in the study's layout (rows Hi, columns GW 22 29 32 34) beside "
-                 "the study's values, Markdown");
+  add_output(app, "--csv", g_csv, "write all columns as CSV");
+  add_output(app, "--markdown", g_markdown, "write the table as Markdown");
+  add_output(app, "--folding-table", g_folding,
+             "write B4+B5+B6 in the study's layout (rows Hi, columns GW 22 29 32 34) beside "
+             "the study's values, Markdown");
 }
 
 void run() {
-  for (const auto& p : {g_csv, g_markdown, g_folding})
-    if (!p.empty()) check_output(p);
   std::vector<StudyRow> rows;
   for (const auto& spec : g_rows) {
     std::vector<std::string> f;

@@ -4,12 +4,12 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
-#include "cli.hpp"
-#include "error.hpp"
-#include "read_surface.hpp"
-#include "self_intersections.hpp"
-#include "surface_stats.hpp"
+#include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/read_surface.hpp"
+#include "measure/self_intersections.hpp"
+#include "measure/surface_stats.hpp"
 
 namespace foldkit::cli {
 
@@ -36,7 +36,7 @@ ToolSpec spec() {
 
 void usage(CLI::App& app) {
   app.add_option("SURFACE", opt.input, "triangle surface; - = stdin")->required();
-  app.add_option("-o,--output", opt.output, "JSON result file; - = stdout")->capture_default_str();
+  add_output(app, "-o,--output", opt.output, "JSON result file; - = stdout")->capture_default_str();
   app.add_option("--list", opt.list,
                  "intersecting pairs listed in the JSON (the count is complete)")
       ->check(CLI::NonNegativeNumber)
@@ -44,7 +44,6 @@ void usage(CLI::App& app) {
 }
 
 void run() {
-  check_output(opt.output);
   std::string src;
   const Mesh m = read_surface(opt.input, &src);
   const Tris F = m.cells;

@@ -1,12 +1,13 @@
 // surface-extract: the outer surface of a state, in mm, zoomed to the BLL of
-// its GA (DESIGN section 5). Thin adapter over lib/extract_surface.hpp.
+// its GA (docs/design.md section 5). Thin adapter over lib/model/extract_surface.hpp.
 #include <cstdio>
 
-#include "cli.hpp"
-#include "error.hpp"
-#include "extract_surface.hpp"
-#include "mesh_io.hpp"
-#include "state.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/mesh_io.hpp"
+#include "io/state_io.hpp"
+#include "model/extract_surface.hpp"
+#include "model/state.hpp"
 
 namespace foldkit::cli {
 
@@ -23,7 +24,8 @@ std::string num(double v, const char* f = "%.6g") {
 }  // namespace
 
 ToolSpec spec() {
-  return {"surface-extract", "outer surface of a state, in mm, scaled to the BLL of its GA",
+  return {"surface-extract",
+          "outer surface of a state, in mm, scaled to the BLL of its GA",
           "Takes the boundary triangles of the state's tet mesh (outward, vertices compacted) at "
           "the current positions and scales them isotropically by the zoom = BLL_model(GA) / "
           "(extent of the surface along the state's long axis), so the surface's BLL equals the "
@@ -37,14 +39,15 @@ ToolSpec spec() {
           "SPANGY, volume defined); the zoom stays that of the whole brain.\n\n"
           "Field data written: GA, t, zoom (mm per model unit), bll_mm, bll_model (0 wang, "
           "1 tallinen), area_mm2, volume_ml, long_axis_x/_y/_z, hemisphere (0 both, 1 left, "
-          "2 right), cap_area_mm2; point data state_vertex (-1 for cut vertices)."};
+          "2 right), cap_area_mm2; point data state_vertex (-1 for cut vertices).",
+          {kStudy}};
 }
 
 void usage(CLI::App& app) {
   app.add_option("STATE", opt.input, "state .vtu (or .vtk) written by mesh-prep or grow; - = stdin")
       ->required();
-  app.add_option("-o,--output", opt.output,
-                 "surface file: .vtu .vtk .gii .stl .off by extension; - = stdout (vtu)")
+  add_output(app, "-o,--output", opt.output,
+             "surface file: .vtu .vtk .gii .stl .off by extension; - = stdout (vtu)")
       ->required();
   app.add_option("--format", opt.format, "output format overriding the extension (vtu, vtk, ...)");
   app.add_option("--bll-model", opt.bll_model,
@@ -57,7 +60,6 @@ void usage(CLI::App& app) {
 }
 
 void run() {
-  check_output(opt.output);
   ExtractOptions eo;
   if (!opt.bll_model.empty()) eo.bll_model = parse_bll_model(opt.bll_model);
   eo.hemisphere = parse_hemisphere(opt.hemisphere);

@@ -1,6 +1,6 @@
 // volume-fit: brain volume and BLL over GA, quadratic fits, deviation from
-// the study's curves (DESIGN sections 4 and 5). Thin adapter over
-// lib/volume_fit.hpp and lib/gnuplot_chart.hpp.
+// the study's curves (docs/design.md sections 4 and 5). Thin adapter over
+// lib/measure/volume_fit.hpp and lib/render/gnuplot_chart.hpp.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "atomic_file.hpp"
-#include "cli.hpp"
-#include "error.hpp"
-#include "gnuplot_chart.hpp"
-#include "mesh_io.hpp"
-#include "volume_fit.hpp"
+#include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/mesh_io.hpp"
+#include "measure/volume_fit.hpp"
+#include "render/gnuplot_chart.hpp"
 
 namespace foldkit::cli {
 
@@ -100,7 +100,8 @@ json set_json(const VolumeFitResult& r) {
 }  // namespace
 
 ToolSpec spec() {
-  return {"volume-fit", "volume and BLL over GA: quadratic fits and deviation from the study",
+  return {"volume-fit",
+          "volume and BLL over GA: quadratic fits and deviation from the study",
           "Inputs: surfaces written by surface-extract (GA, BLL model and long axis from their "
           "field data; volume by the divergence theorem, ml; BLL = extent along the long axis, "
           "mm), or CSV tables with the columns GA,volume_ml,bll_mm. Positional SURFACEs form one "
@@ -118,7 +119,8 @@ ToolSpec spec() {
           "--check TOL: exit 1 when any set's volume fit deviates from the study's by more than "
           "TOL (max_rel; 0.1 = 10%). --check-bll TOL: exit 1 when a surface's measured BLL "
           "differs from the BLL it claims (its BLL model at its GA) by more than TOL relative: "
-          "this checks the zoom. Outputs are written before a check fails."};
+          "this checks the zoom. Outputs are written before a check fails.",
+          {kStudy}};
 }
 
 void usage(CLI::App& app) {
@@ -129,10 +131,10 @@ void usage(CLI::App& app) {
   app.add_option("--csv", opt.csv,
                  "[LABEL=]TABLE.csv with columns GA,volume_ml,bll_mm (repeatable)")
       ->allow_extra_args(false);
-  app.add_option("-o,--output", opt.output, "JSON result; - = stdout")->capture_default_str();
-  app.add_option("--csv-out", opt.csv_out,
-                 "CSV of the samples with fitted and reference values ('-' = stdout)");
-  app.add_option("--chart", opt.chart, "PNG chart of volume against GA (needs gnuplot)");
+  add_output(app, "-o,--output", opt.output, "JSON result; - = stdout")->capture_default_str();
+  add_output(app, "--csv-out", opt.csv_out,
+             "CSV of the samples with fitted and reference values ('-' = stdout)");
+  add_output(app, "--chart", opt.chart, "PNG chart of volume against GA (needs gnuplot)");
   app.add_option("--bll-model", opt.bll_model,
                  "BLL model claimed by sets whose label and surfaces do not say: wang | tallinen")
       ->check(CLI::IsMember({"wang", "tallinen"}));
@@ -151,10 +153,7 @@ void run() {
     throw UsageError("no input: give SURFACE..., --set LABEL FILE... or --csv TABLE");
   if (opt.output == "-" && opt.csv_out == "-")
     throw UsageError("the JSON and the CSV cannot both go to stdout (use -o or --csv-out FILE)");
-  check_output(opt.output);
-  if (!opt.csv_out.empty()) check_output(opt.csv_out);
   if (!opt.chart.empty()) {
-    check_output(opt.chart);
     if (opt.chart == "-") throw UsageError("--chart needs a file name");
     if (!gnuplot_available())
       throw Error("--chart needs gnuplot, which is not on PATH (install gnuplot-nox)");

@@ -1,14 +1,15 @@
 // wrinkle-measure: wavelength, amplitude, crease sharpness and film strain of
-// a grown slab state (lib/wrinkle_analysis.hpp), as JSON.
+// a grown slab state (lib/model/wrinkle_analysis.hpp), as JSON.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
-#include "cli.hpp"
-#include "error.hpp"
-#include "state.hpp"
-#include "wrinkle_analysis.hpp"
+#include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/state_io.hpp"
+#include "model/state.hpp"
+#include "model/wrinkle_analysis.hpp"
 
 namespace foldkit::cli {
 
@@ -19,7 +20,8 @@ struct Options {
 }  // namespace
 
 ToolSpec spec() {
-  return {"wrinkle-measure", "wavelength, amplitude and strain of a grown slab state",
+  return {"wrinkle-measure",
+          "wavelength, amplitude and strain of a grown slab state",
           "Reads a slab state (scene-slab, then grow) and prints JSON: t, GA, the surface "
           "growth factor g = 1 + alpha t gm(0) and the film's compressive strain 1 - 1/g under "
           "the lateral constraint, the film thickness H(t), the profile length Lx, the "
@@ -28,18 +30,17 @@ ToolSpec spec() {
           "wavelength 2 Lx / n (also interpolated with a parabola through the mode "
           "spectrum), and the largest turning angle of the current profile in degrees (a "
           "crease shows as a sharp bend). Lengths in model units. --profile writes the "
-          "profile as CSV (X, x, z, w)."};
+          "profile as CSV (X, x, z, w).",
+          {kAllen1969}};
 }
 
 void usage(CLI::App& app) {
   app.add_option("STATE", opt.input, "slab state .vtu ('-' = stdin)")->required();
-  app.add_option("-o,--output", opt.output, "JSON result; - = stdout")->capture_default_str();
-  app.add_option("--profile", opt.profile, "CSV of the top profile: X,x,z,w (model units)");
+  add_output(app, "-o,--output", opt.output, "JSON result; - = stdout")->capture_default_str();
+  add_output(app, "--profile", opt.profile, "CSV of the top profile: X,x,z,w (model units)");
 }
 
 void run() {
-  check_output(opt.output);
-  if (!opt.profile.empty()) check_output(opt.profile);
   const State s = read_state(opt.input);
   std::vector<ProfilePoint> prof;
   const WrinkleMeasure m = with_context(

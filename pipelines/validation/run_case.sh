@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One validation case: scene-slab, then grow chained over NSEG equal steps of
-# model time up to T_END (GA from the inverse of t(GA), DESIGN section 4),
+# model time up to T_END (GA from the inverse of t(GA), docs/design.md section 4),
 # wrinkle-measure after every segment. Writes OUT/<case>.csv (one row per
 # state) and OUT/<case>_profile.csv (top profile of the last state); states
 # go to WORK/<case>/ (not committed).

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <map>
 
-#include "contact.hpp"
+#include "model/contact.hpp"
 
 using namespace foldkit;
 

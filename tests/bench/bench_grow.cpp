@@ -16,14 +16,14 @@
 #include <memory>
 #include <string>
 
-#include "default_brain.hpp"
-#include "elastic_body.hpp"
-#include "error.hpp"
-#include "mesh_io.hpp"
-#include "node_order.hpp"
-#include "prepare_state.hpp"
-#include "simulation.hpp"
-#include "tetrahedralise.hpp"
+#include "core/error.hpp"
+#include "io/mesh_io.hpp"
+#include "mesh/node_order.hpp"
+#include "meshing/default_brain.hpp"
+#include "meshing/prepare_state.hpp"
+#include "meshing/tetrahedralise.hpp"
+#include "model/elastic_body.hpp"
+#include "model/simulation.hpp"
 
 using namespace foldkit;
 

@@ -5,9 +5,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "png_write.hpp"
-#include "rasterise.hpp"
-#include "test_shapes.hpp"
+#include "render/png_write.hpp"
+#include "render/rasterise.hpp"
+#include "support/test_shapes.hpp"
 
 using namespace foldkit;
 

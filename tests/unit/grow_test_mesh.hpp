@@ -6,8 +6,8 @@
 #include <array>
 #include <cmath>
 
-#include "mesh.hpp"
-#include "state.hpp"
+#include "mesh/mesh.hpp"
+#include "model/state.hpp"
 
 namespace foldkit::testing {
 

@@ -2,8 +2,8 @@
 // beyond the tolerance is reported with its location, within it passes.
 #include <gtest/gtest.h>
 
-#include "json_compare.hpp"
-#include "mesh_compare.hpp"
+#include "compare/json_compare.hpp"
+#include "compare/mesh_compare.hpp"
 
 using namespace foldkit;
 using json = nlohmann::ordered_json;

@@ -11,10 +11,10 @@
 #include <set>
 #include <utility>
 
-#include "contact.hpp"
-#include "error.hpp"
-#include "point_triangle_distance.hpp"
-#include "spatial_hash.hpp"
+#include "core/error.hpp"
+#include "mesh/point_triangle_distance.hpp"
+#include "mesh/spatial_hash.hpp"
+#include "model/contact.hpp"
 
 namespace {
 // A plain loop: Eigen's vectorised abs/max reductions trip a false

@@ -7,12 +7,12 @@
 #include <cstring>
 #include <sstream>
 
-#include "base64.hpp"
-#include "error.hpp"
-#include "formats.hpp"
-#include "mesh_io.hpp"
-#include "orientation.hpp"
-#include "zlib_codec.hpp"
+#include "core/error.hpp"
+#include "io/base64.hpp"
+#include "io/formats.hpp"
+#include "io/mesh_io.hpp"
+#include "io/zlib_codec.hpp"
+#include "mesh/orientation.hpp"
 
 #include <zlib.h>
 

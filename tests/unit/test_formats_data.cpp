@@ -9,10 +9,10 @@
 #include <map>
 #include <sstream>
 
-#include "boundary.hpp"
-#include "formats.hpp"
-#include "mesh_io.hpp"
-#include "orientation.hpp"
+#include "io/formats.hpp"
+#include "io/mesh_io.hpp"
+#include "mesh/boundary.hpp"
+#include "mesh/orientation.hpp"
 
 using namespace foldkit;
 

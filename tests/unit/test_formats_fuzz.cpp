@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <sstream>
 
-#include "error.hpp"
-#include "formats.hpp"
-#include "orientation.hpp"
+#include "core/error.hpp"
+#include "io/formats.hpp"
+#include "mesh/orientation.hpp"
 
 using namespace foldkit;
 

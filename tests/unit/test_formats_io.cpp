@@ -10,11 +10,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "base64.hpp"
-#include "error.hpp"
-#include "formats.hpp"
-#include "mesh_io.hpp"
-#include "zlib_codec.hpp"
+#include "core/error.hpp"
+#include "io/base64.hpp"
+#include "io/formats.hpp"
+#include "io/mesh_io.hpp"
+#include "io/zlib_codec.hpp"
 
 using namespace foldkit;
 

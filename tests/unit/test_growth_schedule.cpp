@@ -1,8 +1,8 @@
-// GA <-> t and BLL models against the values printed in DESIGN section 4.
+// GA <-> t and BLL models against the values printed in docs/design.md section 4.
 #include <gtest/gtest.h>
 
-#include "error.hpp"
-#include "growth_schedule.hpp"
+#include "core/error.hpp"
+#include "model/growth_schedule.hpp"
 
 using namespace foldkit;
 

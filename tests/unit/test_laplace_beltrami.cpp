@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "eigen_solve.hpp"
-#include "error.hpp"
-#include "icosphere.hpp"
-#include "laplace_beltrami.hpp"
-#include "surface_measures.hpp"
+#include "core/error.hpp"
+#include "mesh/icosphere.hpp"
+#include "mesh/surface_measures.hpp"
+#include "spectral/eigen_solve.hpp"
+#include "spectral/laplace_beltrami.hpp"
 
 using namespace foldkit;
 

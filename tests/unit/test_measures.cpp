@@ -7,10 +7,10 @@
 #include <random>
 #include <vector>
 
-#include "convex_hull_area.hpp"
-#include "error.hpp"
-#include "surface_measures.hpp"
-#include "test_shapes.hpp"
+#include "core/error.hpp"
+#include "measure/convex_hull_area.hpp"
+#include "mesh/surface_measures.hpp"
+#include "support/test_shapes.hpp"
 
 using namespace foldkit;
 

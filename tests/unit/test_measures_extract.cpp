@@ -5,11 +5,11 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "error.hpp"
-#include "extract_surface.hpp"
-#include "growth_schedule.hpp"
-#include "surface_measures.hpp"
-#include "test_shapes.hpp"
+#include "core/error.hpp"
+#include "mesh/surface_measures.hpp"
+#include "model/extract_surface.hpp"
+#include "model/growth_schedule.hpp"
+#include "support/test_shapes.hpp"
 
 using namespace foldkit;
 

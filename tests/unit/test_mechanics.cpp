@@ -8,10 +8,10 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "elastic_body.hpp"
 #include "grow_test_mesh.hpp"
-#include "growth_model.hpp"
-#include "tet_mechanics.hpp"
+#include "model/elastic_body.hpp"
+#include "model/growth_model.hpp"
+#include "model/tet_mechanics.hpp"
 
 using namespace foldkit;
 using foldkit::testing::grid_state;

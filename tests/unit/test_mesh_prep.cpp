@@ -1,5 +1,5 @@
 // mesh-prep's library: default brain, Mesh_3 tetrahedralisation, reference
-// preparation (DESIGN section 4), mesh quality, surface checks. Golden values
+// preparation (docs/design.md section 4), mesh quality, surface checks. Golden values
 // are analytic (sphere, regular tet) or the study's (58 ml, 59 mm).
 #include <gtest/gtest.h>
 
@@ -12,15 +12,16 @@
 #include <map>
 #include <numbers>
 
-#include "boundary.hpp"
-#include "check_closed_surface.hpp"
-#include "default_brain.hpp"
-#include "error.hpp"
-#include "mesh_io.hpp"
-#include "mesh_quality.hpp"
-#include "prepare_state.hpp"
-#include "state.hpp"
-#include "tetrahedralise.hpp"
+#include "core/error.hpp"
+#include "io/mesh_io.hpp"
+#include "io/state_io.hpp"
+#include "mesh/boundary.hpp"
+#include "mesh/check_closed_surface.hpp"
+#include "mesh/mesh_quality.hpp"
+#include "meshing/default_brain.hpp"
+#include "meshing/prepare_state.hpp"
+#include "meshing/tetrahedralise.hpp"
+#include "model/state.hpp"
 
 using namespace foldkit;
 

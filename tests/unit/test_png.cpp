@@ -4,9 +4,9 @@
 #include <cstring>
 #include <random>
 
-#include "error.hpp"
-#include "png_read.hpp"
-#include "png_write.hpp"
+#include "core/error.hpp"
+#include "render/png_read.hpp"
+#include "render/png_write.hpp"
 
 using namespace foldkit;
 

@@ -9,10 +9,10 @@
 #include <cmath>
 #include <map>
 
-#include "bitmap_font.hpp"
-#include "colormap.hpp"
-#include "error.hpp"
-#include "rasterise.hpp"
+#include "core/error.hpp"
+#include "render/bitmap_font.hpp"
+#include "render/colormap.hpp"
+#include "render/rasterise.hpp"
 
 using namespace foldkit;
 

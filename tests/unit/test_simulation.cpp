@@ -6,9 +6,10 @@
 #include <cstring>
 #include <random>
 
-#include "error.hpp"
+#include "core/error.hpp"
 #include "grow_test_mesh.hpp"
-#include "simulation.hpp"
+#include "io/state_io.hpp"
+#include "model/simulation.hpp"
 
 using namespace foldkit;
 using foldkit::testing::grid_state;

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "boundary.hpp"
-#include "error.hpp"
-#include "slab_scene.hpp"
-#include "wrinkle_analysis.hpp"
+#include "core/error.hpp"
+#include "mesh/boundary.hpp"
+#include "model/slab_scene.hpp"
+#include "model/wrinkle_analysis.hpp"
 
 using namespace foldkit;
 

@@ -10,16 +10,16 @@
 #include <fstream>
 #include <string>
 
-#include "eigen_solve.hpp"
-#include "eigenpairs_file.hpp"
-#include "error.hpp"
-#include "icosphere.hpp"
-#include "laplace_beltrami.hpp"
-#include "mean_curvature.hpp"
-#include "mesh_io.hpp"
-#include "spectrum_bands.hpp"
-#include "surface_check.hpp"
-#include "zscore_clip.hpp"
+#include "core/error.hpp"
+#include "io/eigenpairs_file.hpp"
+#include "io/mesh_io.hpp"
+#include "measure/zscore_clip.hpp"
+#include "mesh/icosphere.hpp"
+#include "mesh/surface_check.hpp"
+#include "spectral/eigen_solve.hpp"
+#include "spectral/laplace_beltrami.hpp"
+#include "spectral/mean_curvature.hpp"
+#include "spectral/spectrum_bands.hpp"
 
 using namespace foldkit;
 

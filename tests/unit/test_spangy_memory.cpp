@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "spangy_memory.hpp"
+#include "spectral/spangy_memory.hpp"
 
 using namespace foldkit;
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "error.hpp"
-#include "tet_stability.hpp"
+#include "core/error.hpp"
+#include "model/tet_stability.hpp"
 
 using namespace foldkit;
 

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <limits>
 
-#include "error.hpp"
-#include "growth_schedule.hpp"
-#include "polyfit.hpp"
-#include "test_shapes.hpp"
-#include "volume_fit.hpp"
+#include "core/error.hpp"
+#include "measure/polyfit.hpp"
+#include "measure/volume_fit.hpp"
+#include "model/growth_schedule.hpp"
+#include "support/test_shapes.hpp"
 
 using namespace foldkit;
 

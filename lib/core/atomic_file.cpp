@@ -1,0 +1,69 @@
+#include "core/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace foldkit {
+
+AtomicFile::AtomicFile(const std::string& path) : path_(path) {
+  if (path == "-") return;
+  // Same folder as the destination so rename() stays on one file system.
+  tmp_ = path + ".tmp" + std::to_string(::getpid());
+  file_ = std::make_unique<std::ofstream>(tmp_, std::ios::binary | std::ios::trunc);
+  if (!*file_) throw Error("cannot create '" + tmp_ + "' for writing '" + path + "'");
+}
+
+AtomicFile::~AtomicFile() {
+  if (file_ && !committed_) {
+    file_->close();
+    std::remove(tmp_.c_str());
+  }
+}
+
+std::ostream& AtomicFile::stream() {
+  return file_ ? static_cast<std::ostream&>(*file_) : std::cout;
+}
+
+void AtomicFile::commit() {
+  if (!file_) {
+    std::cout.flush();
+    if (!std::cout) throw Error("writing to stdout failed");
+    committed_ = true;
+    return;
+  }
+  file_->flush();
+  bool ok = static_cast<bool>(*file_);
+  file_->close();
+  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    std::remove(tmp_.c_str());
+    throw Error("writing '" + path_ + "' failed (disk full or folder not writable?)");
+  }
+  committed_ = true;
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  AtomicFile f(path);
+  f.stream().write(content.data(), static_cast<std::streamsize>(content.size()));
+  f.commit();
+}
+
+std::string read_file(const std::string& path) {
+  if (path == "-") {
+    std::ostringstream ss;
+    ss << std::cin.rdbuf();
+    return ss.str();
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open '" + path + "' for reading");
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error("reading '" + path + "' failed");
+  return s;
+}
+
+}  // namespace foldkit

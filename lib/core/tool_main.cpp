@@ -1,0 +1,155 @@
+// main() of every tool; linked into tools only (not into libfoldkit.a).
+#include <omp.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "core/cli.hpp"
+#include "core/error.hpp"
+
+namespace foldkit::cli {
+namespace {
+bool g_quiet = false, g_force = false;
+int g_threads = 0;
+std::string g_name = "foldkit";
+// Declared outputs: option name and the string the parser fills.
+std::vector<std::pair<std::string, std::string*>> g_outputs;
+
+void check_declared_outputs() {
+  std::map<std::string, std::string> seen;  // canonical path -> option
+  for (const auto& [name, path] : g_outputs) {
+    if (path->empty()) continue;
+    check_output(*path);
+    if (*path == "-") {
+      if (seen.count("-"))
+        throw UsageError(name + " and " + seen["-"] + " both write to stdout ('-')");
+      seen["-"] = name;
+      continue;
+    }
+    std::error_code ec;
+    const std::string key = std::filesystem::weakly_canonical(*path, ec).string();
+    if (ec) continue;
+    struct stat st;
+    const bool special = ::stat(path->c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+    if (!special && seen.count(key))
+      throw UsageError(name + " and " + seen[key] + " name the same file '" + *path + "'");
+    seen[key] = name;
+  }
+}
+}  // namespace
+
+bool quiet() {
+  return g_quiet;
+}
+bool force() {
+  return g_force;
+}
+int threads() {
+  return g_threads;
+}
+const std::string& tool_name() {
+  return g_name;
+}
+
+CLI::Option* add_output(CLI::App& app, const std::string& names, std::string& path,
+                        const std::string& description) {
+  CLI::Option* o = app.add_option(names, path, description);
+  g_outputs.emplace_back(o->get_name(), &path);
+  return o;
+}
+
+void check_output(const std::string& path) {
+  if (path.empty()) throw UsageError("empty output path");
+  if (path == "-") return;
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0) {
+    if (!S_ISREG(st.st_mode)) {
+      if (S_ISDIR(st.st_mode)) throw UsageError("output '" + path + "' is a directory");
+      return;  // /dev/null, a FIFO, a terminal: written through, never replaced
+    }
+    if (!g_force) throw UsageError("output '" + path + "' exists; use --force to overwrite it");
+  }
+  // Outputs are written as a temporary file in the same directory and
+  // renamed, so the directory itself must exist and be writable.
+  std::string dir = std::filesystem::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw UsageError("output '" + path + "': directory '" + dir + "' does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UsageError("output '" + path + "': directory '" + dir + "' is not writable");
+}
+
+void info(const std::string& message) {
+  if (!g_quiet) std::cerr << g_name << ": " << message << "\n";
+}
+void warn(const std::string& message) {
+  std::cerr << g_name << ": warning: " << message << "\n";
+}
+
+}  // namespace foldkit::cli
+
+int main(int argc, char** argv) {
+  using namespace foldkit;
+  const cli::ToolSpec s = cli::spec();
+  cli::g_name = s.name;
+  CLI::App app{s.summary + (s.description.empty() ? "" : "\n\n" + s.description), s.name};
+  if (!s.references.empty()) {
+    std::string refs = "\nReferences:\n";
+    for (const auto& r : s.references) refs += "  " + r + "\n";
+    app.footer(refs);
+  }
+  app.set_version_flag("--version", std::string(s.name) + " (foldkit) " + FOLDKIT_VERSION);
+  app.add_flag("-q,--quiet", cli::g_quiet, "no progress or messages on stderr");
+  app.add_flag("-f,--force", cli::g_force, "overwrite existing outputs");
+  cli::g_threads = omp_get_max_threads();
+  app.add_option("--threads", cli::g_threads, "number of threads (results do not depend on it)")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  try {
+    cli::usage(app);
+    // Every floating-point option refuses NaN and infinity at parse time
+    // (CLI11's range checks let NaN through: every comparison is false).
+    const CLI::Validator finite(
+        [](std::string& text) -> std::string {
+          char* end = nullptr;
+          const double v = std::strtod(text.c_str(), &end);
+          if (end != text.c_str() && !std::isfinite(v))
+            return "must be a finite number, got " + text;
+          return {};
+        },
+        "FINITE");
+    for (CLI::Option* o : app.get_options())
+      if (o->get_type_name().find("FLOAT") != std::string::npos) o->check(finite);
+    app.parse(argc, argv);
+    cli::check_declared_outputs();
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  } catch (const std::exception& e) {
+    std::cerr << s.name << ": error: " << e.what() << "\n";
+    return 2;
+  }
+  omp_set_num_threads(cli::g_threads);
+  try {
+    cli::run();
+  } catch (const UsageError& e) {
+    std::cerr << s.name << ": error: " << e.what() << "\n";
+    std::cerr << "Run '" << s.name << " --help' for usage.\n";
+    return 2;
+  } catch (const Error& e) {
+    std::cerr << s.name << ": error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << s.name << ": error: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << s.name << ": error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,31 @@
+// Binary file of Laplace-Beltrami eigenpairs (spangy --eigen-out/--eigen-in),
+// so repeated analyses of one surface skip the eigen-solve.
+//
+// Layout (little-endian): 8 bytes magic "FKEIGEN1"; uint64 vertex count #V;
+// uint64 eigenpair count N; uint64 mesh checksum; N float64 eigenvalues;
+// #V*N float64 eigenvectors, column by column; uint64 FNV-1a checksum of
+// the eigenvalue and eigenvector bytes.
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+
+#include "mesh/mesh.hpp"
+
+namespace foldkit {
+
+// FNV-1a 64 of the vertex coordinates and triangle indices: a file made for
+// another mesh (or the same mesh moved) is refused.
+std::uint64_t mesh_checksum(const Points& V, const Tris& F);
+
+// values: N; vectors: #V by N. Written atomically.
+void write_eigenpairs(const std::string& path, const Eigen::VectorXd& values,
+                      const Eigen::MatrixXd& vectors, std::uint64_t mesh_sum);
+
+// Throws Error naming the file when it is not an eigenpair file, is
+// truncated or corrupt, or was made for a different mesh (vertex count or
+// checksum differ from `vertices` and `mesh_sum`).
+void read_eigenpairs(const std::string& path, Eigen::Index vertices, std::uint64_t mesh_sum,
+                     Eigen::VectorXd& values, Eigen::MatrixXd& vectors);
+
+}  // namespace foldkit

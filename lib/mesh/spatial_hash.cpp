@@ -1,0 +1,87 @@
+#include "mesh/spatial_hash.hpp"
+
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace foldkit {
+
+int SpatialHash::coord(double v, int axis) const {
+  const double c = std::floor((v - origin_[axis]) * inv_cell_);
+  if (!(c >= -1.0)) return -1;  // also NaN
+  if (c >= static_cast<double>(n_[axis])) return static_cast<int>(n_[axis]);
+  return static_cast<int>(c);
+}
+
+SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell) {
+  if (!(cell > 0.0) || !std::isfinite(cell))
+    throw Error("spatial hash: cell width " + std::to_string(cell) + " is not positive");
+  if (lo.rows() != hi.rows()) throw Error("spatial hash: lower and upper corner counts differ");
+  const Eigen::Index nb = lo.rows();
+  if (nb == 0) return;
+  if (!lo.allFinite() || !hi.allFinite()) throw Error("spatial hash: non-finite box corner");
+  origin_ = lo.colwise().minCoeff();
+  const Eigen::RowVector3d extent = hi.colwise().maxCoeff() - origin_;
+  // Keys must fit in int64 and coordinates in int32: cap each axis at 2^20 cells.
+  constexpr double kMaxCells = 1 << 20;
+  cell = std::max(cell, extent.maxCoeff() / (kMaxCells - 2));
+  cell_ = cell;
+  inv_cell_ = 1.0 / cell;
+  for (int k = 0; k < 3; ++k)
+    n_[k] = static_cast<std::int64_t>(std::floor(extent[k] * inv_cell_)) + 1;
+
+  lo_.resize(3 * static_cast<std::size_t>(nb));
+  std::vector<std::int32_t> hi_c(3 * static_cast<std::size_t>(nb));
+  std::size_t total = 0;
+  for (Eigen::Index b = 0; b < nb; ++b) {
+    std::size_t count = 1;
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t i = 3 * static_cast<std::size_t>(b) + k;
+      lo_[i] = coord(lo(b, k), k);
+      hi_c[i] = std::max(coord(hi(b, k), k), lo_[i]);
+      count *= static_cast<std::size_t>(hi_c[i] - lo_[i] + 1);
+    }
+    total += count;
+  }
+
+  auto each_entry = [&](auto&& emit) {
+    for (Eigen::Index b = 0; b < nb; ++b) {
+      const std::int32_t* l = &lo_[3 * static_cast<std::size_t>(b)];
+      const std::int32_t* h = &hi_c[3 * static_cast<std::size_t>(b)];
+      for (std::int64_t iz = l[2]; iz <= h[2]; ++iz)
+        for (std::int64_t iy = l[1]; iy <= h[1]; ++iy)
+          for (std::int64_t ix = l[0]; ix <= h[0]; ++ix)
+            emit((iz * n_[1] + iy) * n_[0] + ix, static_cast<int>(b));
+    }
+  };
+  auto push = [&](std::int64_t key, int b, std::size_t e) {
+    box_[e] = b;
+    if (keys_.empty() || keys_.back() != key) {
+      keys_.push_back(key);
+      start_.push_back(e);
+    }
+  };
+  box_.resize(total);
+  if (n_[0] * n_[1] * n_[2] <= (std::int64_t{1} << 32)) {
+    // Common case: (key, box) packed in one word sorts about twice as fast.
+    std::vector<std::uint64_t> entry;
+    entry.reserve(total);
+    each_entry([&](std::int64_t key, int b) {
+      entry.push_back(static_cast<std::uint64_t>(key) << 32 | static_cast<std::uint32_t>(b));
+    });
+    std::sort(entry.begin(), entry.end());
+    for (std::size_t e = 0; e < entry.size(); ++e)
+      push(static_cast<std::int64_t>(entry[e] >> 32), static_cast<int>(entry[e] & 0xffffffffu), e);
+  } else {
+    std::vector<std::pair<std::int64_t, int>> entry;
+    entry.reserve(total);
+    each_entry([&](std::int64_t key, int b) { entry.emplace_back(key, b); });
+    std::sort(entry.begin(), entry.end());
+    for (std::size_t e = 0; e < entry.size(); ++e) push(entry[e].first, entry[e].second, e);
+  }
+  start_.push_back(total);
+}
+
+}  // namespace foldkit

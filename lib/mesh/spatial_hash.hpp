@@ -1,0 +1,84 @@
+// Uniform grid of cubic cells over a set of axis-aligned boxes, for proximity
+// queries (contact lists, nearest-triangle searches).
+//
+// Storage is a list of (cell key, box index) entries sorted once, with the
+// distinct keys in a second sorted array: no hash map, so building and
+// querying are deterministic and need no per-cell allocation. Each box is
+// entered in every cell its extent overlaps, so boxes of any size are found;
+// the cell width only trades memory against the number of candidates.
+#pragma once
+#include <Eigen/Core>
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "mesh/mesh.hpp"
+
+namespace foldkit {
+
+class SpatialHash {
+ public:
+  SpatialHash() = default;
+  // lo, hi: #B x 3 lower and upper box corners (lo <= hi), any length unit;
+  // cell: cell width in that unit, > 0. Throws Error on non-finite corners or
+  // a non-positive cell width. The width is enlarged if the grid would need
+  // more than about 2^20 cells along an axis.
+  SpatialHash(const Points& lo, const Points& hi, double cell);
+
+  // Calls visit(b) exactly once for every box b whose cell range overlaps the
+  // cell range of the query box [qlo, qhi]. That is a superset of the boxes
+  // that intersect the query box. Visits are ordered by cell key, then by box
+  // index, so they depend only on the input, never on threads. Thread-safe.
+  template <class Visit>
+  void query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi, Visit&& visit) const;
+
+  double cell() const { return cell_; }
+  std::size_t entries() const { return box_.size(); }
+
+ private:
+  // Monotone in v, so a point inside a box always gets a cell inside the box's
+  // cell range, whatever the rounding.
+  int coord(double v, int axis) const;
+
+  double cell_ = 1.0, inv_cell_ = 1.0;
+  Eigen::RowVector3d origin_ = Eigen::RowVector3d::Zero();
+  std::int64_t n_[3] = {0, 0, 0};
+  std::vector<std::int64_t> keys_;  // distinct occupied cell keys, ascending
+  std::vector<std::size_t> start_;  // entries of keys_[k] are box_[start_[k] .. start_[k+1])
+  std::vector<int> box_;            // box index per entry
+  std::vector<std::int32_t> lo_;    // #B x 3 lower cell coordinates (for exactly-once)
+};
+
+template <class Visit>
+void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi,
+                        Visit&& visit) const {
+  if (keys_.empty()) return;
+  int lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = coord(qlo[k], k);
+    hi[k] = coord(qhi[k], k);
+    if (hi[k] < 0 || lo[k] >= n_[k] || lo[k] > hi[k]) return;
+    lo[k] = std::max(lo[k], 0);
+    hi[k] = std::min<int>(hi[k], static_cast<int>(n_[k] - 1));
+  }
+  for (int iz = lo[2]; iz <= hi[2]; ++iz)
+    for (int iy = lo[1]; iy <= hi[1]; ++iy) {
+      const std::int64_t row = (iz * n_[1] + iy) * n_[0];
+      // One search per row of cells: keys along x are consecutive.
+      auto it = std::lower_bound(keys_.begin(), keys_.end(), row + lo[0]);
+      for (; it != keys_.end() && *it <= row + hi[0]; ++it) {
+        const int ix = static_cast<int>(*it - row);
+        const std::size_t k = static_cast<std::size_t>(it - keys_.begin());
+        for (std::size_t e = start_[k]; e < start_[k + 1]; ++e) {
+          const int b = box_[e];
+          const std::int32_t* bl = &lo_[3 * static_cast<std::size_t>(b)];
+          // Report a box only in the lowest cell shared by both ranges.
+          if (ix == std::max<int>(lo[0], bl[0]) && iy == std::max<int>(lo[1], bl[1]) &&
+              iz == std::max<int>(lo[2], bl[2]))
+            visit(b);
+        }
+      }
+    }
+}
+
+}  // namespace foldkit

@@ -1,0 +1,226 @@
+#include "model/contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "mesh/boundary.hpp"
+#include "mesh/point_triangle_distance.hpp"
+#include "mesh/spatial_hash.hpp"
+
+namespace foldkit {
+
+namespace {
+
+// Below this many items a parallel region costs more than it saves.
+constexpr std::ptrdiff_t kMinParallel = 512;
+
+Eigen::Vector3d row3(const Points& x, int i) {
+  return x.row(i).transpose();
+}
+
+struct PairForce {
+  Eigen::Vector3d f;  // force on the node; the triangle gets -f split by u, v, w
+  double u, v, w;
+  bool active;
+};
+
+}  // namespace
+
+Contact::Contact(const Tris& surface_faces, Eigen::Index num_points, double a, double bulk,
+                 int hemispheres, int midplane_axis, double midplane_offset,
+                 const Points& X_reference, double stiffness_factor)
+    : faces_(surface_faces),
+      num_points_(num_points),
+      a_(a),
+      bulk_(bulk),
+      hs_(0.6 * a),
+      hc_(0.2 * a),
+      kc_(stiffness_factor * bulk),
+      hemispheres_(hemispheres),
+      axis_(midplane_axis),
+      offset_(midplane_offset) {
+  if (!(stiffness_factor > 0.0) || !std::isfinite(stiffness_factor))
+    throw Error("contact: stiffness factor kc/K = " + std::to_string(stiffness_factor) +
+                " is not positive");
+  if (!(a > 0.0) || !std::isfinite(a))
+    throw Error("contact: mesh spacing a = " + std::to_string(a) + " is not positive");
+  if (!(bulk > 0.0) || !std::isfinite(bulk))
+    throw Error("contact: bulk modulus K = " + std::to_string(bulk) + " is not positive");
+  if (hemispheres != 1 && hemispheres != 2)
+    throw Error("contact: hemispheres = " + std::to_string(hemispheres) + ", expected 1 or 2");
+  if (num_points < 0) throw Error("contact: negative point count");
+  for (Eigen::Index t = 0; t < faces_.rows(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (faces_(t, k) < 0 || faces_(t, k) >= num_points)
+        throw Error("contact: surface face " + std::to_string(t) + " has vertex index " +
+                    std::to_string(faces_(t, k)) + ", expected 0.." +
+                    std::to_string(num_points - 1));
+  surface_nodes_ = face_vertices(faces_);
+  side_.assign(surface_nodes_.size(), 0);
+  if (hemispheres == 2) {
+    if (midplane_axis < 0 || midplane_axis > 2)
+      throw Error("contact: midplane_axis = " + std::to_string(midplane_axis) +
+                  ", expected 0, 1 or 2");
+    if (!std::isfinite(midplane_offset)) throw Error("contact: midplane_offset is not finite");
+    if (X_reference.rows() != num_points)
+      throw Error("contact: reference positions have " + std::to_string(X_reference.rows()) +
+                  " rows, expected " + std::to_string(num_points));
+    for (std::size_t i = 0; i < surface_nodes_.size(); ++i) {
+      const double s = X_reference(surface_nodes_[i], axis_) - offset_;
+      side_[i] = s < -0.5 * a_ ? -1 : (s > 0.5 * a_ ? 1 : 0);
+    }
+  }
+}
+
+void Contact::check_rows(const Points& m, const char* what) const {
+  if (m.rows() != num_points_)
+    throw Error(std::string("contact: ") + what + " has " + std::to_string(m.rows()) +
+                " rows, expected " + std::to_string(num_points_));
+}
+
+bool Contact::needs_rebuild(const Points& x) const {
+  if (anchor_.rows() == 0) return true;
+  check_rows(x, "positions");
+  const double lim2 = rebuild_distance() * rebuild_distance();
+  for (int n : surface_nodes_)
+    if ((x.row(n) - anchor_.row(n)).squaredNorm() > lim2) return true;
+  return false;
+}
+
+void Contact::rebuild(const Points& anchor) {
+  check_rows(anchor, "anchor positions");
+  for (int n : surface_nodes_)
+    if (!anchor.row(n).allFinite())
+      throw Error("contact: non-finite position at surface node " + std::to_string(n));
+
+  const Eigen::Index nf = faces_.rows();
+  Points lo(nf, 3), hi(nf, 3);
+  double extent_sum = 0.0;
+  for (Eigen::Index t = 0; t < nf; ++t) {
+    const auto p0 = anchor.row(faces_(t, 0)), p1 = anchor.row(faces_(t, 1)),
+               p2 = anchor.row(faces_(t, 2));
+    lo.row(t) = p0.cwiseMin(p1).cwiseMin(p2);
+    hi.row(t) = p0.cwiseMax(p1).cwiseMax(p2);
+    extent_sum += (hi.row(t) - lo.row(t)).maxCoeff();
+  }
+  const double cell = std::max(3.0 * hs_, nf > 0 ? extent_sum / static_cast<double>(nf) : 0.0);
+  const SpatialHash grid(lo, hi, cell);
+
+  const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(surface_nodes_.size());
+  std::vector<std::vector<int>> lists(surface_nodes_.size());
+  const double hs = hs_;
+#pragma omp parallel for schedule(dynamic, 64) if (ns > kMinParallel)
+  for (std::ptrdiff_t i = 0; i < ns; ++i) {
+    const int node = surface_nodes_[static_cast<std::size_t>(i)];
+    const Eigen::RowVector3d p = anchor.row(node);
+    const Eigen::Vector3d pv = p.transpose();
+    std::vector<int>& out = lists[static_cast<std::size_t>(i)];
+    grid.query(p.array() - hs, p.array() + hs, [&](int t) {
+      if (faces_(t, 0) == node || faces_(t, 1) == node || faces_(t, 2) == node) return;
+      // Cheap box test before the exact distance.
+      if (((p - hi.row(t)).array() > hs).any() || ((lo.row(t) - p).array() > hs).any()) return;
+      const ClosestPoint c = point_triangle_distance(
+          pv, row3(anchor, faces_(t, 0)), row3(anchor, faces_(t, 1)), row3(anchor, faces_(t, 2)));
+      if (c.distance < hs) out.push_back(t);
+    });
+    std::sort(out.begin(), out.end());
+  }
+
+  std::size_t total = 0;
+  for (const auto& l : lists) total += l.size();
+  pair_node_.clear();
+  pair_tri_.clear();
+  pair_node_.reserve(total);
+  pair_tri_.reserve(total);
+  for (std::size_t i = 0; i < lists.size(); ++i)
+    for (int t : lists[i]) {
+      pair_node_.push_back(surface_nodes_[i]);
+      pair_tri_.push_back(t);
+    }
+  anchor_ = anchor;
+}
+
+void Contact::add_forces(const Points& x, Points& f) const {
+  check_rows(x, "positions");
+  check_rows(f, "forces");
+  const std::ptrdiff_t np = static_cast<std::ptrdiff_t>(pair_node_.size());
+  std::vector<PairForce> pf(pair_node_.size());
+  const double hc = hc_, scale = kc_ * a_ * a_ / hc_;
+  // Below this distance the separation direction is numerically meaningless.
+  const double tiny = 1e-6 * hc_;
+#pragma omp parallel for schedule(static) if (np > kMinParallel)
+  for (std::ptrdiff_t q = 0; q < np; ++q) {
+    PairForce& r = pf[static_cast<std::size_t>(q)];
+    r.active = false;
+    const int t = pair_tri_[static_cast<std::size_t>(q)];
+    const Eigen::Vector3d p = row3(x, pair_node_[static_cast<std::size_t>(q)]);
+    const Eigen::Vector3d a = row3(x, faces_(t, 0)), b = row3(x, faces_(t, 1)),
+                          c = row3(x, faces_(t, 2));
+    const ClosestPoint cp = point_triangle_distance(p, a, b, c);
+    if (!(cp.distance < hc)) continue;
+    Eigen::Vector3d dir;
+    if (cp.distance > tiny) {
+      dir = (p - cp.point) / cp.distance;
+    } else {
+      // Node on the triangle: push it out along the outward normal.
+      dir = (b - a).cross(c - a);
+      const double len = dir.norm();
+      if (!(len > 0.0)) continue;
+      dir /= len;
+    }
+    r.f = scale * (hc - cp.distance) * dir;
+    r.u = cp.u;
+    r.v = cp.v;
+    r.w = cp.w;
+    r.active = true;
+  }
+  // Fixed sequential order: the sums do not depend on the thread count.
+  for (std::ptrdiff_t q = 0; q < np; ++q) {
+    const PairForce& r = pf[static_cast<std::size_t>(q)];
+    if (!r.active) continue;
+    const int t = pair_tri_[static_cast<std::size_t>(q)];
+    f.row(pair_node_[static_cast<std::size_t>(q)]) += r.f.transpose();
+    f.row(faces_(t, 0)) -= r.u * r.f.transpose();
+    f.row(faces_(t, 1)) -= r.v * r.f.transpose();
+    f.row(faces_(t, 2)) -= r.w * r.f.transpose();
+  }
+
+  if (hemispheres_ != 2) return;
+  const double k_mid = a_ * a_ * bulk_ / hc_;
+  const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(surface_nodes_.size());
+#pragma omp parallel for schedule(static) if (ns > kMinParallel)
+  for (std::ptrdiff_t i = 0; i < ns; ++i) {
+    const int s = side_[static_cast<std::size_t>(i)];
+    if (s == 0) continue;
+    const int node = surface_nodes_[static_cast<std::size_t>(i)];
+    const double depth = x(node, axis_) - offset_;
+    if ((s < 0 && depth > 0.0) || (s > 0 && depth < 0.0)) f(node, axis_) -= depth * k_mid;
+  }
+}
+
+std::size_t Contact::active_pairs(const Points& x) const {
+  check_rows(x, "positions");
+  std::size_t n = 0;
+  for (std::size_t q = 0; q < pair_node_.size(); ++q) {
+    const int t = pair_tri_[q];
+    const ClosestPoint cp = point_triangle_distance(row3(x, pair_node_[q]), row3(x, faces_(t, 0)),
+                                                    row3(x, faces_(t, 1)), row3(x, faces_(t, 2)));
+    if (cp.distance < hc_) ++n;
+  }
+  return n;
+}
+
+std::size_t Contact::midplane_crossings(const Points& x) const {
+  if (hemispheres_ != 2) return 0;
+  check_rows(x, "positions");
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < surface_nodes_.size(); ++i) {
+    const double depth = x(surface_nodes_[i], axis_) - offset_;
+    if ((side_[i] < 0 && depth > 0.0) || (side_[i] > 0 && depth < 0.0)) ++n;
+  }
+  return n;
+}
+
+}  // namespace foldkit

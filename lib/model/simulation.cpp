@@ -1,0 +1,198 @@
+#include "model/simulation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/error.hpp"
+#include "mesh/boundary.hpp"
+#include "model/growth_schedule.hpp"
+
+namespace foldkit {
+
+double time_step(const ModelParams& p, double mesh_spacing) {
+  return 0.05 * p.dt_scale * std::sqrt(p.density * mesh_spacing * mesh_spacing / p.bulk);
+}
+
+long long step_of_time(double t, double dt) {
+  return std::llround(t / dt);
+}
+
+namespace {
+
+constexpr int kParallelMinNodes = 2048;
+
+const State& checked(const State& s) {
+  const Eigen::Index nv = s.x.rows(), nt = s.tets.rows();
+  auto bad = [](const std::string& what, Eigen::Index got, Eigen::Index want) {
+    throw Error("state array '" + what + "' has " + std::to_string(got) + " tuples, expected " +
+                std::to_string(want));
+  };
+  if (nv == 0 || nt == 0) throw Error("state has no points or no tets");
+  if (s.X.rows() != nv) bad("reference_position", s.X.rows(), nv);
+  if (s.v.rows() != nv) bad("velocity", s.v.rows(), nv);
+  if (s.y.size() != nv) bad("distance_to_surface", s.y.size(), nv);
+  if (s.contact_anchor.rows() != 0 && s.contact_anchor.rows() != nv)
+    bad("contact_anchor", s.contact_anchor.rows(), nv);
+  if (s.velocity_mask.rows() != 0 && s.velocity_mask.rows() != nv)
+    bad("velocity_mask", s.velocity_mask.rows(), nv);
+  if (s.tet_normal.rows() != nt) bad("tet_normal", s.tet_normal.rows(), nt);
+  if (s.growth_mask.size() != nt) bad("growth_mask", s.growth_mask.size(), nt);
+  if (!s.params_set) throw Error("model parameters are not set in the state");
+  if (!(s.mesh_spacing > 0)) throw Error("mesh_spacing must be positive");
+  return s;
+}
+
+Points permute_rows(const Points& a, const std::vector<int>& old_of_new) {
+  Points r(a.rows(), 3);
+  for (Eigen::Index i = 0; i < a.rows(); ++i) r.row(i) = a.row(old_of_new[i]);
+  return r;
+}
+Eigen::VectorXd permute_vec(const Eigen::VectorXd& a, const std::vector<int>& old_of_new) {
+  Eigen::VectorXd r(a.size());
+  for (Eigen::Index i = 0; i < a.size(); ++i) r[i] = a[old_of_new[i]];
+  return r;
+}
+Tets permute_tets(const Tets& t, const NodeOrder& o) {
+  Tets r(t.rows(), 4);
+  for (Eigen::Index e = 0; e < t.rows(); ++e)
+    for (int k = 0; k < 4; ++k) r(e, k) = o.new_of_old[t(o.tet_old_of_new[e], k)];
+  return r;
+}
+
+std::string ga_text(double t) {
+  char buf[64];
+  if (t >= 0.0 && t <= t_of_ga(kGaMax))
+    std::snprintf(buf, sizeof buf, "GA %.3f", ga_of_t(t));
+  else
+    std::snprintf(buf, sizeof buf, "t %.6g", t);
+  return buf;
+}
+
+}  // namespace
+
+Simulation::Simulation(const State& s, long long start_step)
+    : p_(checked(s).params),
+      dt_(time_step(s.params, s.mesh_spacing)),
+      a_(s.mesh_spacing),
+      step_(start_step),
+      order_(node_order(s.X, s.tets)),
+      X_(permute_rows(s.X, order_.old_of_new)),
+      x_(permute_rows(s.x, order_.old_of_new)),
+      v_(permute_rows(s.v, order_.old_of_new)),
+      normal_(permute_rows(s.tet_normal, order_.tet_old_of_new)),
+      tets_(permute_tets(s.tets, order_)),
+      y_(permute_vec(s.y, order_.old_of_new)),
+      mask_(permute_vec(s.growth_mask, order_.tet_old_of_new)),
+      body_(X_, tets_, normal_, y_, mask_, p_) {
+  if (!(dt_ > 0) || !std::isfinite(dt_)) throw Error("time step is not positive and finite");
+  if (p_.contact) {
+    contact_ =
+        std::make_unique<Contact>(boundary_faces(tets_), X_.rows(), a_, p_.bulk, s.hemispheres,
+                                  s.midplane_axis, s.midplane_offset, X_, p_.contact_stiffness);
+    if (s.contact_anchor.rows() > 0)
+      contact_->rebuild(permute_rows(s.contact_anchor, order_.old_of_new));
+  }
+  if (s.velocity_mask.rows() > 0) vmask_ = permute_rows(s.velocity_mask, order_.old_of_new);
+  f_.resize(X_.rows(), 3);
+}
+
+void Simulation::fail(const std::string& quantity, double value, double limit) const {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "numerical failure at step %lld (%s): %s = %.6g exceeds the limit %.6g; "
+                "no output written (try a smaller --dt-scale)",
+                step_, ga_text(time()).c_str(), quantity.c_str(), value, limit);
+  throw Error(buf);
+}
+
+void Simulation::advance(StepLog* log) {
+  const double t = time();
+  double energy = 0.0;
+  const long inverted = body_.forces(x_, t, f_, log ? &energy : nullptr);
+  const double inv_limit = kMaxInvertedFraction * static_cast<double>(body_.num_tets());
+  if (static_cast<double>(inverted) > inv_limit)
+    fail("inverted elements (det <= 0)", static_cast<double>(inverted), inv_limit);
+  if (contact_) {
+    if (contact_->anchor().rows() == 0 || contact_->needs_rebuild(x_)) contact_->rebuild(x_);
+    contact_->add_forces(x_, f_);
+  }
+  const std::vector<double>& vn0 = body_.nodal_volume0();
+  const int nv = static_cast<int>(x_.rows());
+  if (log) {
+    double md2 = 0.0;
+    for (int i = 0; i < nv; ++i) md2 = std::max(md2, (x_.row(i) - X_.row(i)).squaredNorm());
+    log->step = step_;
+    log->t = t;
+    log->ga = (t <= t_of_ga(kGaMax)) ? ga_of_t(t) : NAN;
+    log->elastic = energy;
+    log->max_displacement = std::sqrt(md2);
+    log->inverted = inverted;
+    log->contact_pairs = contact_ ? contact_->active_pairs(x_) : 0;
+  }
+  const double gamma = p_.damping, rho = p_.density, dt = dt_;
+  double* xp = x_.data();
+  double* vp = v_.data();
+  const double* fp = f_.data();
+  double vmax2 = 0.0;
+  const bool par = nv >= kParallelMinNodes;
+  if (log) ke_.assign(nv, 0.0);
+  double* kep = log ? ke_.data() : nullptr;
+  // Boundary conditions: masked velocity components stay 0 (so do positions).
+  const double* mk = vmask_.rows() > 0 ? vmask_.data() : nullptr;
+#pragma omp parallel for schedule(static) reduction(max : vmax2) if (par)
+  for (int i = 0; i < nv; ++i) {
+    const double V0 = vn0[i], inv_m = 1.0 / (rho * V0);
+    double s = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double v0 = vp[3 * i + c];
+      const double f = fp[3 * i + c] - gamma * V0 * v0;
+      double v = v0 + f * inv_m * dt;
+      if (mk) v *= mk[3 * i + c];
+      if (kep) kep[i] += 0.5 * rho * V0 * v0 * v;
+      vp[3 * i + c] = v;
+      xp[3 * i + c] += v * dt;
+      s += v * v;
+    }
+    // NaN fails every comparison: keep it visible to the max.
+    vmax2 = (s > vmax2 || s != s) ? (s != s ? INFINITY : s) : vmax2;
+  }
+  if (log) {
+    double ke = 0.0;
+    for (int i = 0; i < nv; ++i) ke += ke_[i];
+    log->kinetic = ke;
+  }
+  ++step_;
+  const double moved = std::sqrt(vmax2) * dt, limit = kMaxStepFraction * a_;
+  if (!(moved <= limit)) fail("largest node displacement in one step", moved, limit);
+}
+
+long Simulation::inverted_now() const {
+  long n = 0;
+  for (Eigen::Index e = 0; e < tets_.rows(); ++e) {
+    const Eigen::Vector3d x0 = x_.row(tets_(e, 0)).transpose();
+    const Eigen::Vector3d a = x_.row(tets_(e, 1)).transpose() - x0,
+                          b = x_.row(tets_(e, 2)).transpose() - x0,
+                          c = x_.row(tets_(e, 3)).transpose() - x0;
+    if (!(a.dot(b.cross(c)) > 0.0)) ++n;
+  }
+  return n;
+}
+
+void Simulation::store(State& s) const {
+  const Eigen::Index nv = x_.rows();
+  for (Eigen::Index i = 0; i < nv; ++i) {
+    const int old = order_.old_of_new[i];
+    s.x.row(old) = x_.row(i);
+    s.v.row(old) = v_.row(i);
+  }
+  if (contact_ && contact_->anchor().rows() == nv) {
+    s.contact_anchor.resize(nv, 3);
+    for (Eigen::Index i = 0; i < nv; ++i)
+      s.contact_anchor.row(order_.old_of_new[i]) = contact_->anchor().row(i);
+  }
+  s.step = step_;
+  s.t = time();
+}
+
+}  // namespace foldkit

@@ -1,0 +1,694 @@
+// GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512 kernels;
+// the pragma must precede every Eigen include to take effect.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+#include "spectral/eigen_solve.hpp"
+#include "spectral/arpack_blas.hpp"
+
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <exception>
+#include <memory>
+#include <numeric>
+#include <sstream>
+#include <vector>
+
+#include <iostream>
+
+#include "core/error.hpp"
+#include "spectral/sparse_ldlt.hpp"
+
+extern "C" {
+// ARPACK (arpack-ng, LP64): reverse-communication symmetric Lanczos.
+void dsaupd_(int* ido, const char* bmat, const int* n, const char* which, const int* nev,
+             const double* tol, double* resid, const int* ncv, double* v, const int* ldv,
+             int* iparam, int* ipntr, double* workd, double* workl, const int* lworkl, int* info,
+             std::size_t bmat_len, std::size_t which_len);
+}
+
+namespace foldkit {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Eigen's dense products stay single-threaded while solving: a fixed
+// summation order whatever --threads is, and no OpenMP in forked children.
+struct EigenThreads {
+  int saved = Eigen::nbThreads();
+  EigenThreads() { Eigen::setNbThreads(1); }
+  ~EigenThreads() { Eigen::setNbThreads(saved); }
+};
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+// LDL^T of L - sigma B and its inertia.
+struct Factor {
+  double sigma = 0;
+  int below = 0;  // eigenvalues < sigma (negative pivots)
+  bool singular = false;
+  std::unique_ptr<SparseLDLT> ldlt;
+};
+
+Factor factor_at(const SparseMatrixd& L, const SparseMatrixd& B, double sigma) {
+  Factor f;
+  f.sigma = sigma;
+  SparseMatrixd M = L - sigma * B;
+  f.ldlt = std::make_unique<SparseLDLT>();
+  f.singular = !f.ldlt->factor(M);
+  f.below = f.ldlt->negative_pivots();
+  return f;
+}
+
+// Factors at sigma; nudges sigma upwards while L - sigma B is (nearly)
+// singular. An unpivoted LDL^T of an indefinite matrix can also meet a tiny
+// pivot away from any eigenvalue (a nearly singular leading block), so the
+// nudges grow geometrically up to a tenth of the Weyl spacing `scale`: the
+// slicing only needs a shift near its target, not at it.
+Factor factor_near(const SparseMatrixd& L, const SparseMatrixd& B, double sigma, double scale) {
+  std::string why;
+  double step = scale * 1e-7;
+  const double sigma0 = sigma;
+  for (int attempt = 0; attempt < 12; ++attempt) {
+    Factor f = factor_at(L, B, sigma);
+    if (!f.singular) return f;
+    why = f.ldlt->failure();
+    sigma += step;
+    step *= 4;
+  }
+  throw Error("LDL^T factorisation of L - sigma B failed at 12 shifts from sigma = " + num(sigma0) +
+              " to " + num(sigma) + " (1/mm^2): " + why +
+              " (singular or not positive semi-definite L, or B not positive definite)");
+}
+
+// Deterministic starting vector (ARPACK info = 1), the same for every run.
+void starting_vector(double* r, int n) {
+  std::uint64_t s = 0x9E3779B97F4A7C15ull;
+  for (int i = 0; i < n; ++i) {
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    r[i] = static_cast<double>(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+  }
+}
+
+struct RunStatus {
+  int info = 0;        // ARPACK info of the failing call (0 = fine)
+  int stage = 0;       // 0 ok, 1 dsaupd, 3 too few converged, 4 exception
+  int iterations = 0;  // iparam(3) on return
+  int nconv = 0;       // iparam(5)
+  int done = 0;
+  double solve_cpu = 0, arpack_cpu = 0, ritz_cpu = 0;  // CPU seconds of this run
+  std::atomic<long> applies{0};
+};
+
+double thread_cpu() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// 64-byte aligned work arrays: the vectorised BLAS kernels (arpack_blas.cpp)
+// then sum in the same order in every process.
+struct AlignedBuffer {
+  double* p = nullptr;
+  explicit AlignedBuffer(std::size_t count) {
+    p = static_cast<double*>(std::aligned_alloc(64, ((count * sizeof(double) + 63) / 64) * 64));
+    if (!p) throw std::bad_alloc();
+    std::memset(p, 0, count * sizeof(double));
+  }
+  ~AlignedBuffer() { std::free(p); }
+  AlignedBuffer(const AlignedBuffer&) = delete;
+  AlignedBuffer& operator=(const AlignedBuffer&) = delete;
+};
+
+// One shift-invert Lanczos run: the nev eigenpairs nearest f.sigma.
+// values: nev; vectors: n by nev column-major. Sorted ascending.
+//
+// Ritz vectors are formed here rather than by dseupd: dseupd applies nev
+// Householder reflectors to the whole n by ncv Lanczos basis one at a time
+// (memory bound, the largest cost on big meshes); one blocked product
+// V * S gives the same vectors, followed by dseupd's purification step for
+// shift-invert (z += r s_ncv / theta, one step of inverse iteration).
+void lanczos_run(const Factor& f, const SparseMatrixd& B, int nev, int ncv, int maxit, double tol,
+                 double* values, double* vectors, RunStatus& st) {
+  const int n = static_cast<int>(B.rows());
+  int ido = 0, info = 1;
+  const int lworkl = ncv * (ncv + 8);
+  AlignedBuffer resid(n), v(static_cast<std::size_t>(n) * ncv), workd(3 * std::size_t(n)),
+      workl(static_cast<std::size_t>(lworkl));
+  starting_vector(resid.p, n);
+  int iparam[11] = {0}, ipntr[11] = {0};
+  iparam[0] = 1;  // exact shifts
+  iparam[2] = maxit;
+  iparam[6] = 3;  // shift-invert
+  Eigen::VectorXd tmp(n);
+  double t_start = thread_cpu(), t_solve = 0;
+  for (;;) {
+    dsaupd_(&ido, "G", &n, "LM", &nev, &tol, resid.p, &ncv, v.p, &n, iparam, ipntr, workd.p,
+            workl.p, &lworkl, &info, 1, 2);
+    if (ido == -1 || ido == 1 || ido == 2) {
+      Eigen::Map<const Eigen::VectorXd> x(&workd.p[ipntr[0] - 1], n);
+      Eigen::Map<Eigen::VectorXd> y(&workd.p[ipntr[1] - 1], n);
+      if (ido == 2) {
+        y.noalias() = B * x;
+        continue;
+      }
+      double t0 = thread_cpu();
+      if (ido == -1)
+        tmp.noalias() = B * x;
+      else
+        tmp = Eigen::Map<const Eigen::VectorXd>(&workd.p[ipntr[2] - 1], n);
+      f.ldlt->solve(tmp.data(), y.data());
+      t_solve += thread_cpu() - t0;
+      st.applies.fetch_add(1, std::memory_order_relaxed);
+    } else {
+      break;
+    }
+  }
+  st.iterations = iparam[2];
+  st.nconv = iparam[4];
+  st.solve_cpu = t_solve;
+  st.arpack_cpu = thread_cpu() - t_start - t_solve;
+  if (info != 0) {
+    st.info = info;
+    st.stage = 1;
+    return;
+  }
+  if (st.nconv < nev) {
+    st.stage = 3;
+    return;
+  }
+  const double t_ritz = thread_cpu();
+  // Tridiagonal T (ncv by ncv) of OP V = V T + r e_ncv^T: H(ncv, 2) at ipntr(5),
+  // subdiagonal in H(2:ncv, 1), diagonal in H(1:ncv, 2).
+  const double* H = &workl.p[ipntr[4] - 1];
+  Eigen::VectorXd diag(ncv), sub(ncv - 1);
+  for (int i = 0; i < ncv; ++i) diag[i] = H[ncv + i];
+  for (int i = 1; i < ncv; ++i) sub[i - 1] = H[i];
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es;
+  es.computeFromTridiagonal(diag, sub, Eigen::ComputeEigenvectors);
+  if (es.info() != Eigen::Success) {
+    st.stage = 3;
+    st.nconv = 0;
+    return;
+  }
+  const Eigen::VectorXd& theta = es.eigenvalues();
+  // Wanted: the nev largest |theta| (nearest sigma), then ascending lambda.
+  std::vector<int> order(static_cast<std::size_t>(ncv));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return std::abs(theta[a]) > std::abs(theta[b]); });
+  order.resize(static_cast<std::size_t>(nev));
+  auto lambda_of = [&](int j) { return f.sigma + 1.0 / theta[j]; };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return lambda_of(a) < lambda_of(b); });
+  Eigen::MatrixXd S(ncv, nev);
+  Eigen::VectorXd w(nev);
+  for (int k = 0; k < nev; ++k) {
+    S.col(k) = es.eigenvectors().col(order[k]);
+    values[k] = lambda_of(order[k]);
+    w[k] = S(ncv - 1, k) / theta[order[k]];
+  }
+  Eigen::Map<const Eigen::MatrixXd> V(v.p, n, ncv);
+  Eigen::Map<Eigen::MatrixXd> Z(vectors, n, nev);
+  Z.noalias() = V * S;
+  Z.noalias() += Eigen::Map<const Eigen::VectorXd>(resid.p, n) * w.transpose();
+  st.ritz_cpu = thread_cpu() - t_ritz;
+}
+
+// Plain copy of a RunStatus, kept after the shared mapping is gone.
+struct RunOutcome {
+  int info = 0, stage = 0, iterations = 0, nconv = 0, done = 0;
+  double solve_cpu = 0, arpack_cpu = 0, ritz_cpu = 0;
+};
+
+struct RunSpec {
+  const Factor* factor;
+  int nev, ncv;
+  // results
+  std::vector<double> values;
+  Eigen::MatrixXd vectors;
+  RunOutcome outcome;
+};
+
+[[noreturn]] void throw_run_failure(const RunSpec& r, int maxit) {
+  const RunOutcome& s = r.outcome;
+  std::ostringstream m;
+  m << "eigen-solve did not converge: ARPACK ";
+  if (s.stage == 1)
+    m << "dsaupd info = " << s.info;
+  else if (s.stage == 3)
+    m << "converged only " << s.nconv << " of " << r.nev << " Ritz values";
+  else
+    m << "worker failed";
+  m << " after " << s.iterations << " iterations (limit " << maxit << "), " << s.nconv << " of "
+    << r.nev << " eigenpairs converged, shift sigma = " << num(r.factor->sigma)
+    << ", ncv = " << r.ncv;
+  if (s.stage == 1 && s.info == 1) m << "; raise the iteration limit";
+  throw Error(m.str());
+}
+
+// Runs every Lanczos run, `workers` at a time in forked processes (ARPACK is
+// not reentrant). Results do not depend on `workers`.
+void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& B, int maxit, double tol,
+                  int workers, const EigenSolveOptions& opt, long& applies_done,
+                  double applies_total) {
+  const int n = static_cast<int>(B.rows());
+  const int nr = static_cast<int>(runs.size());
+  // Shared block: statuses, a run dispenser, then values and vectors per run.
+  auto round64 = [](std::size_t b) { return (b + 63) / 64 * 64; };
+  std::size_t bytes = round64(sizeof(RunStatus) * nr + 64);
+  std::vector<std::size_t> offset(nr);
+  for (int k = 0; k < nr; ++k) {
+    offset[k] = bytes;
+    bytes += round64(sizeof(double) * static_cast<std::size_t>(runs[k].nev) * (std::size_t(n) + 1));
+  }
+  const bool fork_workers = workers > 1 && nr > 1;
+  void* mem = nullptr;
+  std::unique_ptr<AlignedBuffer> local;
+  if (fork_workers) {
+    mem = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (mem == MAP_FAILED)
+      throw Error("eigen-solve: cannot map " + std::to_string(bytes) + " bytes");
+  } else {
+    local = std::make_unique<AlignedBuffer>(bytes / sizeof(double) + 1);
+    mem = local->p;
+  }
+  char* base = static_cast<char*>(mem);
+  auto* status = reinterpret_cast<RunStatus*>(base);
+  for (int k = 0; k < nr; ++k) new (&status[k]) RunStatus();
+  auto* next = new (base + sizeof(RunStatus) * nr) std::atomic<int>(0);
+  auto values_of = [&](int k) { return reinterpret_cast<double*>(base + offset[k]); };
+  auto vectors_of = [&](int k) { return values_of(k) + runs[k].nev; };
+  auto work = [&]() {
+    for (;;) {
+      int k = next->fetch_add(1);
+      if (k >= nr) break;
+      try {
+        lanczos_run(*runs[k].factor, B, runs[k].nev, runs[k].ncv, maxit, tol, values_of(k),
+                    vectors_of(k), status[k]);
+      } catch (...) {
+        status[k].stage = 4;
+      }
+      status[k].done = 1;
+    }
+  };
+  auto applies_now = [&]() {
+    long a = 0;
+    for (int k = 0; k < nr; ++k) a += status[k].applies.load(std::memory_order_relaxed);
+    return a;
+  };
+  auto report = [&](const std::string& what) {
+    if (!opt.progress) return;
+    long a = applies_done + applies_now();
+    opt.progress(std::min(double(a), 0.99 * applies_total), applies_total, what);
+  };
+  if (!fork_workers) {
+    // In-process, one run after another, with progress between runs.
+    for (int k = 0; k < nr; ++k) {
+      next->store(k);
+      lanczos_run(*runs[k].factor, B, runs[k].nev, runs[k].ncv, maxit, tol, values_of(k),
+                  vectors_of(k), status[k]);
+      status[k].done = 1;
+      report("Lanczos run " + std::to_string(k + 1) + "/" + std::to_string(nr));
+    }
+  } else {
+    std::vector<pid_t> pids;
+    const int nw = std::min(workers, nr);
+    std::cout.flush();
+    std::fflush(nullptr);
+    for (int w = 0; w < nw; ++w) {
+      pid_t pid = ::fork();
+      if (pid < 0) break;
+      if (pid == 0) {
+        work();
+        ::_exit(0);
+      }
+      pids.push_back(pid);
+    }
+    if (pids.empty()) {
+      ::munmap(mem, bytes);
+      throw Error("eigen-solve: cannot start worker processes");
+    }
+    bool crashed = false;
+    std::size_t alive = pids.size();
+    while (alive > 0) {
+      for (auto& pid : pids) {
+        if (pid <= 0) continue;
+        int wst = 0;
+        pid_t r = ::waitpid(pid, &wst, WNOHANG);
+        if (r == pid) {
+          if (!WIFEXITED(wst) || WEXITSTATUS(wst) != 0) crashed = true;
+          pid = 0;
+          --alive;
+        }
+      }
+      if (alive == 0) break;
+      int done = 0;
+      for (int k = 0; k < nr; ++k) done += status[k].done;
+      report("Lanczos runs done " + std::to_string(done) + "/" + std::to_string(nr));
+      ::usleep(20000);
+    }
+    if (crashed) {
+      ::munmap(mem, bytes);
+      throw Error("eigen-solve: a worker process died (out of memory?)");
+    }
+  }
+  applies_done += applies_now();
+  // Copy out, then check.
+  for (int k = 0; k < nr; ++k) {
+    RunSpec& r = runs[k];
+    r.values.assign(values_of(k), values_of(k) + r.nev);
+    r.vectors = Eigen::Map<Eigen::MatrixXd>(vectors_of(k), n, r.nev);
+  }
+  for (int k = 0; k < nr; ++k)
+    runs[k].outcome = {status[k].info,       status[k].stage,   status[k].iterations,
+                       status[k].nconv,      status[k].done,    status[k].solve_cpu,
+                       status[k].arpack_cpu, status[k].ritz_cpu};
+  if (fork_workers) ::munmap(mem, bytes);
+  for (int k = 0; k < nr; ++k)
+    if (runs[k].outcome.stage != 0 || !runs[k].outcome.done) throw_run_failure(runs[k], maxit);
+}
+
+// Piecewise-linear counting function through inertia points (sigma, count).
+struct CountTable {
+  std::vector<std::pair<double, double>> pts;  // sorted by sigma, starting at (0, 0)
+  double weyl_slope;                           // area / (4 pi)
+  void add(double s, int c) {
+    pts.emplace_back(s, c);
+    std::sort(pts.begin(), pts.end());
+  }
+  // Estimated count below lambda.
+  double count(double lambda) const {
+    if (lambda <= 0) return 0;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if (lambda <= pts[i].first) {
+        auto [s0, c0] = pts[i - 1];
+        auto [s1, c1] = pts[i];
+        return c0 + (c1 - c0) * (lambda - s0) / (s1 - s0);
+      }
+    return pts.back().second + slope_top() * (lambda - pts.back().first);
+  }
+  // Estimated lambda of index t.
+  double lambda(double t) const {
+    if (t <= 0) return 0;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if (t <= pts[i].second && pts[i].second > pts[i - 1].second) {
+        auto [s0, c0] = pts[i - 1];
+        auto [s1, c1] = pts[i];
+        if (t >= c0) return s0 + (s1 - s0) * (t - c0) / (c1 - c0);
+      }
+    return pts.back().first + (t - pts.back().second) / slope_top();
+  }
+  double slope_top() const {
+    for (std::size_t i = pts.size(); i-- > 1;)
+      if (pts[i].second > pts[i - 1].second)
+        return (pts[i].second - pts[i - 1].second) / (pts[i].first - pts[i - 1].first);
+    return weyl_slope;
+  }
+};
+
+// B-orthonormalises the columns [a, b) and rediagonalises them (Rayleigh-Ritz):
+// used for (near-)equal eigenvalues whose vectors came from different runs.
+void cluster_fix(const SparseMatrixd& L, const SparseMatrixd& B, Eigen::VectorXd& values,
+                 Eigen::MatrixXd& vecs, int a, int b) {
+  Eigen::MatrixXd X = vecs.middleCols(a, b - a);
+  Eigen::MatrixXd BX = B * X;
+  Eigen::MatrixXd G = X.transpose() * BX;
+  Eigen::LLT<Eigen::MatrixXd> llt(G);
+  if (llt.info() != Eigen::Success)
+    throw Error("eigen-solve: eigenvectors of a cluster near lambda = " + num(values[a]) +
+                " are linearly dependent");
+  // X R^-1 with G = R^T R.
+  Eigen::MatrixXd R = llt.matrixU();
+  X = R.triangularView<Eigen::Upper>().solve<Eigen::OnTheRight>(X);
+  Eigen::MatrixXd H = X.transpose() * (L * X);
+  H = 0.5 * (H + H.transpose()).eval();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H);
+  vecs.middleCols(a, b - a) = X * es.eigenvectors();
+  values.segment(a, b - a) = es.eigenvalues();
+}
+
+}  // namespace
+
+EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
+                       const EigenSolveOptions& opt) {
+  const int n = static_cast<int>(L.rows());
+  if (L.cols() != n || B.rows() != n || B.cols() != n)
+    throw Error("eigen-solve: L and B must be square and of the same size");
+  if (N < 1 || N >= n)
+    throw Error("eigen-solve: number of eigenpairs N = " + std::to_string(N) +
+                " must be between 1 and the vertex count minus one (" + std::to_string(n - 1) +
+                ")");
+  EigenThreads eigen_threads;
+  static const int kernels = arpack_blas_kernels();
+  (void)kernels;
+  const int maxit = std::max(1, opt.max_iterations);
+  const double tol = opt.tolerance;
+  // Plain loop: Eigen's vectorised sum() depends on the alignment of B's
+  // value array, which varies with the heap, and the shifts depend on area.
+  double area = 0;
+  for (Eigen::Index i = 0; i < B.nonZeros(); ++i) area += B.valuePtr()[i];
+  if (!(area > 0) || !std::isfinite(area))
+    throw Error("eigen-solve: mass matrix sums to " + num(area));
+  CountTable table;
+  table.weyl_slope = area / (4 * M_PI);
+  table.pts = {{0.0, 0.0}};
+  const double lambda_unit = 4 * M_PI / area;  // Weyl spacing of eigenvalues
+  EigenPairs out;
+  auto t_fact = Clock::now();
+  double fact_s = 0;
+
+  // Eigenpairs per run: ARPACK's re-orthogonalisation grows as n ncv^2 per
+  // run, the per-run overhead (factorisation, overlap) as n; small meshes
+  // favour short runs. Depends on n only, so results never depend on timing.
+  int m = opt.slice_eigenpairs > 0 ? opt.slice_eigenpairs : (n < 8000 ? 40 : 100);
+  const bool slice = opt.slicing && N > 3 * m / 2;
+
+  std::vector<Factor> factors;
+  std::vector<RunSpec> runs;
+  if (!slice) {
+    // One run around a small negative shift: L - sigma B positive definite.
+    factors.push_back(factor_near(L, B, -1e-2 * lambda_unit, lambda_unit));
+    fact_s += seconds_since(t_fact);
+    int ncv = std::min(n, std::max(2 * N + 1, N + 20));
+    runs.push_back({&factors[0], N, ncv, {}, {}, {}});
+  } else {
+    const int K = (N + m - 1) / m;
+    const double spacing = double(N) / K;
+    std::vector<double> target(K), sigma(K);
+    for (int k = 0; k < K; ++k) {
+      target[k] = (k + 0.5) * spacing;
+      sigma[k] = table.lambda(target[k]);  // Weyl's law at first
+    }
+    factors.resize(K);
+    std::vector<char> fresh(K, 1);
+    for (int iter = 0;; ++iter) {
+      // An exception must not leave the parallel region (std::terminate):
+      // keep the first by slice index, rethrow after it.
+      std::vector<std::exception_ptr> failed(K);
+#pragma omp parallel for schedule(dynamic, 1)
+      for (int k = 0; k < K; ++k) {
+        if (!fresh[k]) continue;
+        try {
+          factors[k] = factor_near(L, B, sigma[k], lambda_unit);
+        } catch (...) {
+          failed[k] = std::current_exception();
+        }
+      }
+      for (auto& e : failed)
+        if (e) std::rethrow_exception(e);
+      bool ok = true;
+      for (int k = 0; k < K; ++k)
+        if (fresh[k]) table.add(factors[k].sigma, factors[k].below);
+      std::fill(fresh.begin(), fresh.end(), 0);
+      for (int k = 0; k < K; ++k)
+        if (std::abs(factors[k].below - target[k]) > 0.25 * spacing) {
+          ok = false;
+          fresh[k] = 1;
+          sigma[k] = table.lambda(target[k]);
+        }
+      if (opt.progress)
+        opt.progress(0, 1, "factorised " + std::to_string(table.pts.size() - 1) + " shifts");
+      if (ok || iter == 3) break;
+    }
+    fact_s += seconds_since(t_fact);
+    std::sort(factors.begin(), factors.end(),
+              [](const Factor& a, const Factor& b) { return a.sigma < b.sigma; });
+    // Drop shifts that duplicate a count or sit above everything needed.
+    std::vector<Factor> kept;
+    for (auto& f : factors) {
+      if (!kept.empty() && f.below == kept.back().below) continue;
+      if (!kept.empty() && kept.back().below >= N) continue;
+      kept.push_back(std::move(f));
+    }
+    factors = std::move(kept);
+    // Indices each run covers beyond its share: the overlap in which adjacent
+    // runs must agree, and where the cut is placed at the largest gap.
+    const int pad = 6;
+    const int nk = static_cast<int>(factors.size());
+    for (int k = 0; k < nk; ++k) {
+      const Factor& f = factors[k];
+      int lo = k == 0 ? 0 : (factors[k - 1].below + f.below) / 2 - pad;
+      int hi = k == nk - 1 ? N + pad : (f.below + factors[k + 1].below) / 2 + pad;
+      lo = std::max(0, lo);
+      hi = std::min(n, hi);
+      const double d = std::max(f.sigma - table.lambda(lo), table.lambda(hi - 1) - f.sigma);
+      double est = table.count(f.sigma + d) - table.count(f.sigma - d);
+      int nev = static_cast<int>(std::ceil(1.05 * est)) + 4;
+      nev = std::max(nev, hi - lo + 2);
+      nev = std::min(nev, n - 2);
+      int ncv = std::min(n, 2 * nev + 1);
+      runs.push_back({&factors[k], nev, ncv, {}, {}, {}});
+    }
+  }
+
+  // Lanczos runs, then for slicing: coverage, agreement, assembly.
+  auto t_lz = Clock::now();
+  long applies = 0;
+  double total = 0;
+  for (auto& r : runs) total += 1.15 * r.ncv;
+  out.values.resize(N);
+  out.vectors.resize(n, N);
+  if (!slice) {
+    execute_runs(runs, B, maxit, tol, 1, opt, applies, total);
+    for (int i = 0; i < N; ++i) out.values[i] = runs[0].values[i];
+    out.vectors = runs[0].vectors.leftCols(N);
+  } else {
+    for (int attempt = 0;; ++attempt) {
+      execute_runs(runs, B, maxit, tol, opt.workers, opt, applies, total);
+      // first index covered by each run
+      bool again = false;
+      const int nk = static_cast<int>(runs.size());
+      std::vector<int> first(nk), last(nk);
+      for (int k = 0; k < nk; ++k) {
+        const RunSpec& r = runs[k];
+        int nb = 0;
+        for (double v : r.values)
+          if (v < r.factor->sigma) ++nb;
+        first[k] = r.factor->below - nb;
+        last[k] = first[k] + r.nev - 1;
+        if (first[k] < 0)
+          throw Error("eigen-solve: Lanczos run at sigma = " + num(r.factor->sigma) + " found " +
+                      std::to_string(nb) + " eigenvalues below its shift, inertia says " +
+                      std::to_string(r.factor->below));
+      }
+      std::vector<int> grow(nk, 0);
+      if (first[0] != 0) grow[0] = 1;
+      if (last[nk - 1] < N - 1) grow[nk - 1] = 1;
+      for (int k = 0; k + 1 < nk; ++k)
+        if (first[k + 1] > std::min(last[k], last[k + 1]) - 1)
+          grow[k] = grow[k + 1] = 1;  // need an overlap of two
+      for (int k = 0; k < nk; ++k)
+        if (grow[k]) {
+          again = true;
+          runs[k].nev = std::min(n - 2, runs[k].nev * 3 / 2 + 10);
+          runs[k].ncv = std::min(n, 2 * runs[k].nev + 1);
+        }
+      if (again) {
+        if (attempt >= 3)
+          throw Error("eigen-solve: spectrum slices do not cover the eigenpairs 0.." +
+                      std::to_string(N - 1));
+        // Rerun everything (cheap to reason about; rare).
+        for (auto& r : runs) total += 1.15 * r.ncv;
+        continue;
+      }
+      // Boundaries: in each overlap, cut at the largest relative gap.
+      std::vector<int> cut(nk + 1);
+      cut[0] = 0;
+      cut[nk] = N;
+      const double vscale = lambda_unit;
+      for (int k = 0; k + 1 < nk; ++k) {
+        const RunSpec &a = runs[k], &b = runs[k + 1];
+        const int shared_last = std::min(last[k], last[k + 1]);
+        int lo = std::max({first[k + 1], first[k] + 1, cut[k] + 1});
+        int hi = std::min(shared_last, N - 1);
+        // agreement of shared eigenvalues
+        for (int i = std::max(first[k], first[k + 1]); i <= shared_last; ++i) {
+          double va = a.values[i - first[k]], vb = b.values[i - first[k + 1]];
+          if (std::abs(va - vb) > 1e-7 * std::max(std::abs(va), vscale))
+            throw Error("eigen-solve: slices at sigma = " + num(a.factor->sigma) + " and " +
+                        num(b.factor->sigma) + " disagree on eigenvalue " + std::to_string(i) +
+                        " (" + num(va) + " vs " + num(vb) + "): an eigenpair was missed");
+        }
+        if (lo > hi)
+          throw Error("eigen-solve: spectrum slices at sigma = " + num(a.factor->sigma) + " and " +
+                      num(b.factor->sigma) + " leave no place to cut between them");
+        int best = lo;
+        double gap = -1;
+        for (int i = lo; i <= hi; ++i) {
+          // candidate: run k owns < i, run k+1 owns >= i
+          double below = a.values[i - 1 - first[k]], above = b.values[i - first[k + 1]];
+          double g = (above - below) / std::max(std::abs(above), vscale);
+          if (g > gap) {
+            gap = g;
+            best = i;
+          }
+        }
+        cut[k + 1] = std::min(best, N);
+      }
+      for (int k = 0; k < nk; ++k)
+        for (int i = cut[k]; i < cut[k + 1]; ++i) {
+          out.values[i] = runs[k].values[i - first[k]];
+          out.vectors.col(i) = runs[k].vectors.col(i - first[k]);
+        }
+      for (auto& r : runs) r.vectors.resize(0, 0);
+      // Near-equal eigenvalues across a cut: B-orthonormalise and rediagonalise.
+      for (int k = 1; k < nk; ++k) {
+        int c = cut[k];
+        if (c <= 0 || c >= N) continue;
+        auto close = [&](int i) {  // i-1 and i nearly equal
+          return out.values[i] - out.values[i - 1] <=
+                 1e-8 * std::max(std::abs(out.values[i]), vscale);
+        };
+        if (!close(c)) continue;
+        int a = c - 1, b = c + 1;
+        while (a > 0 && close(a)) --a;
+        while (b < N && close(b)) ++b;
+        cluster_fix(L, B, out.values, out.vectors, a, b);
+      }
+      break;
+    }
+  }
+  out.stats.factorisation_s = fact_s;
+  out.stats.lanczos_s = seconds_since(t_lz);
+  out.stats.slices = static_cast<int>(runs.size());
+  out.stats.operator_applies = applies;
+  for (auto& r : runs) {
+    out.stats.restarts += r.outcome.iterations;
+    out.stats.solve_cpu_s += r.outcome.solve_cpu;
+    out.stats.arpack_cpu_s += r.outcome.arpack_cpu;
+    out.stats.ritz_cpu_s += r.outcome.ritz_cpu;
+  }
+  for (int i = 0; i < N; ++i)
+    if (!std::isfinite(out.values[i]))
+      throw Error("eigen-solve: eigenvalue " + std::to_string(i) + " is not finite");
+  if (!out.vectors.allFinite()) throw Error("eigen-solve: eigenvectors are not finite");
+  if (opt.progress) opt.progress(total, total, "done");
+  return out;
+}
+
+}  // namespace foldkit

@@ -1,0 +1,124 @@
+#include "spectral/spangy_memory.hpp"
+
+#include <suitesparse/cholmod.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace foldkit {
+
+namespace {
+
+// Doubles of one Lanczos run's work space with a basis of ncv vectors: the
+// basis, residual, three work vectors, a solve buffer (n (ncv + 6)), the
+// tridiagonal work and its eigenvectors (2 ncv^2).
+double lanczos_bytes(double n, double ncv) {
+  return 8.0 * (n * (ncv + 6) + 2 * ncv * ncv);
+}
+
+}  // namespace
+
+SpangyMemory spangy_memory(const SpangyMemoryInput& in) {
+  const double n = static_cast<double>(in.vertices);
+  const double N = in.eigenpairs;
+  const double nnz = static_cast<double>(in.matrix_nonzeros);
+  SpangyMemory m;
+  // L and B (value, row index; column pointers), the mesh, curvature and the
+  // file reader's buffers (about 400 bytes a vertex measured on icospheres
+  // and lh.gii), and the program itself with its libraries (8 MiB).
+  m.matrices = 2 * (12 * nnz + 4 * (n + 1)) + 400 * n + 8.0 * (1 << 20);
+  m.eigenvectors = 8 * N * n;
+  if (!in.solve) {
+    m.total = m.matrices + m.eigenvectors;
+    return m;
+  }
+  // Slicing as eigen_solve plans it (eigen_solve.cpp: m, K, nev per run).
+  const int slice = in.slice_eigenpairs > 0 ? in.slice_eigenpairs : (in.vertices < 8000 ? 40 : 100);
+  const bool sliced = in.eigenpairs > 3 * slice / 2;
+  double nev, ncv;
+  if (sliced) {
+    m.slices = (in.eigenpairs + slice - 1) / slice;
+    // Each run asks for its share plus overlaps (6 on each side), padded by
+    // Weyl's-law misfit: 1.2 to 1.46 times the share measured on icospheres
+    // and lh.gii.
+    nev = std::ceil(1.25 * N / m.slices) + 10;
+    nev = std::min(nev, n - 2);
+    ncv = std::min(n, 2 * nev + 1);
+  } else {
+    m.slices = 1;
+    nev = N;
+    ncv = std::min(n, std::max(2 * N + 1, N + 20));
+  }
+  m.results = 8.0 * m.slices * nev * (n + 1);
+  // CHOLMOD simplicial factor: values and row indices (12 bytes an entry),
+  // the copy of the lower triangle it is made from (6 bytes an entry of the
+  // full matrix), per-column arrays and workspace (about 62 bytes a column);
+  // 14.0 to 14.5 bytes an entry in all, measured on icospheres.
+  const double factor = 12.0 * static_cast<double>(in.factor_nonzeros) + 6 * nnz + 62 * n;
+  m.factors = m.slices * factor;
+  // Forked workers each hold a basis; in one process runs go one at a time.
+  const int at_once = in.workers > 1 && m.slices > 1 ? std::min(in.workers, m.slices) : 1;
+  m.lanczos = at_once * lanczos_bytes(n, ncv);
+  // Peak: while the runs work (results block filling, bases alive), or
+  // while the results are copied out of the block (twice the block; the
+  // eigenvector matrix fills after the block is gone, from the copies).
+  m.total = m.matrices + m.factors + std::max(m.results + m.lanczos, 2 * m.results);
+  return m;
+}
+
+std::int64_t ldlt_factor_nonzeros(const SparseMatrixd& A) {
+  const int n = static_cast<int>(A.rows());
+  if (A.cols() != n) throw Error("LDL^T analysis: matrix is not square");
+  // Lower-triangle pattern, column by column (A is column-major).
+  std::vector<int> p(static_cast<std::size_t>(n) + 1, 0), rows;
+  rows.reserve(static_cast<std::size_t>(A.nonZeros() / 2 + n));
+  for (int j = 0; j < n; ++j) {
+    for (SparseMatrixd::InnerIterator it(A, j); it; ++it)
+      if (it.row() >= j) rows.push_back(static_cast<int>(it.row()));
+    p[j + 1] = static_cast<int>(rows.size());
+  }
+  cholmod_common c;
+  cholmod_start(&c);
+  // As lib/spectral/sparse_ldlt.cpp factors: simplicial LDL^T, AMD, postordered.
+  c.supernodal = CHOLMOD_SIMPLICIAL;
+  c.final_ll = 0;
+  c.nmethods = 1;
+  c.method[0].ordering = CHOLMOD_AMD;
+  c.postorder = 1;
+  c.print = 0;
+  c.error_handler = nullptr;
+  cholmod_sparse S{};
+  S.nrow = S.ncol = static_cast<std::size_t>(n);
+  S.nzmax = rows.size();
+  S.p = p.data();
+  S.i = rows.data();
+  S.stype = -1;
+  S.itype = CHOLMOD_INT;
+  S.xtype = CHOLMOD_PATTERN;
+  S.dtype = CHOLMOD_DOUBLE;
+  S.sorted = 1;
+  S.packed = 1;
+  cholmod_factor* L = cholmod_analyze(&S, &c);
+  const double lnz = c.lnz;
+  const int status = c.status;
+  const bool ok = L != nullptr;
+  if (L) cholmod_free_factor(&L, &c);
+  cholmod_finish(&c);
+  if (!ok) throw Error("LDL^T analysis failed (CHOLMOD status " + std::to_string(status) + ")");
+  if (!(lnz >= n))
+    throw Error("LDL^T analysis gave " + std::to_string(lnz) + " factor entries for " +
+                std::to_string(n) + " columns");
+  return static_cast<std::int64_t>(lnz);
+}
+
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || size <= 0) return 0;
+  return static_cast<double>(pages) * static_cast<double>(size);
+}
+
+}  // namespace foldkit
