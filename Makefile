@@ -1,6 +1,6 @@
 # foldkit: top-level build. GNU Make only; every tool in tools/ becomes build/bin/<tool>.
 #   make            build every tool
-#   make demo       run pipelines/demo.mk on the built-in default brain
+#   make demo       run pipelines/demo.mk on the built-in default brain (into build/demo)
 #   make test       unit tests, golden and failure tests (prints "N passed, N failed")
 #   make bench      benchmarks (Google Benchmark + whole-pipeline timings)
 #   make paper      the study (pipelines/paper.mk)
@@ -37,7 +37,7 @@ BENCH_SRC:= $(wildcard tests/bench/*.cpp)
 BENCHES  := $(BENCH_SRC:tests/bench/%.cpp=$(BUILD)/bench/%)
 BENCH_OBJ:= $(BENCH_SRC:%.cpp=$(BUILD)/%.o)
 
-.PHONY: all tools tests-build test bench demo paper deps clean format check-layers
+.PHONY: all tools tests-build test bench demo demo-results paper deps clean format check-layers
 .DELETE_ON_ERROR:
 # The objects of tools, tests and benchmarks are built by chained pattern
 # rules, which make would otherwise treat as intermediate and delete after
@@ -99,6 +99,12 @@ demo:
 	@scripts/deps.sh
 	@$(MAKE) --no-print-directory -j$(JOBS) tools
 	@$(MAKE) --no-print-directory -f pipelines/demo.mk BIN=$(abspath $(BUILD)/bin)
+
+# Refreshes the curated copy in results/demo (tracked) from the same run.
+demo-results:
+	@scripts/deps.sh
+	@$(MAKE) --no-print-directory -j$(JOBS) tools
+	@$(MAKE) --no-print-directory -f pipelines/demo.mk BIN=$(abspath $(BUILD)/bin) R=results/demo
 
 paper:
 	@scripts/deps.sh

@@ -1,7 +1,9 @@
 # make demo: the built-in default brain at a coarse resolution (mesh-prep's
 # default spacing 0.05: Hi/a = 0.86), one thickness, 22 -> 34 GW in
-# segments, measured at every GA. States go to $(W) (large, not committed); tables,
-# charts and pictures to $(R).
+# segments, measured at every GA. States go to $(W), tables, charts and
+# pictures to $(R); both default to the untracked build/ tree, so a run never
+# dirties the clone. The curated copy in results/demo is refreshed only on
+# purpose: `make demo-results` (R=results/demo).
 include pipelines/common.mk
 .DEFAULT_GOAL := all
 
@@ -9,7 +11,7 @@ HI        ?= 2.48
 GA        ?= 22 24 26 28 29 30 32 34
 PICTURES  ?= 22 29 32 34
 W         ?= build/work/demo
-R         ?= results/demo
+R         ?= build/demo
 PREP_OPTS ?=
 # --dt-scale 3: on this mesh (spacing 0.05) the measures at 29 and 34 GW
 # agree with dt-scale 0.5 and 1 within 0.1% at a third of the cost, and the

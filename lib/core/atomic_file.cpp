@@ -1,5 +1,6 @@
 #include "core/atomic_file.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -13,6 +14,17 @@ namespace foldkit {
 
 AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   if (path == "-") return;
+  // An existing non-regular destination (/dev/null, a FIFO, a terminal) is
+  // written through: renaming a temporary over it would replace the device
+  // with a plain file (as root, /dev/null itself), and there is nothing on it
+  // that a half write could corrupt for a later reader.
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+    file_ = std::make_unique<std::ofstream>(path, std::ios::binary);
+    if (!*file_) throw Error("cannot open '" + path + "' for writing");
+    direct_ = true;
+    return;
+  }
   // Same folder as the destination so rename() stays on one file system.
   tmp_ = path + ".tmp" + std::to_string(::getpid());
   file_ = std::make_unique<std::ofstream>(tmp_, std::ios::binary | std::ios::trunc);
@@ -20,7 +32,7 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
 }
 
 AtomicFile::~AtomicFile() {
-  if (file_ && !committed_) {
+  if (file_ && !committed_ && !direct_) {
     file_->close();
     std::remove(tmp_.c_str());
   }
@@ -40,6 +52,11 @@ void AtomicFile::commit() {
   file_->flush();
   bool ok = static_cast<bool>(*file_);
   file_->close();
+  if (direct_) {
+    if (!ok) throw Error("writing '" + path_ + "' failed");
+    committed_ = true;
+    return;
+  }
   if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     std::remove(tmp_.c_str());
     throw Error("writing '" + path_ + "' failed (disk full or folder not writable?)");

@@ -1,7 +1,9 @@
 // Atomic output: data is written to a temporary file in the destination's
 // folder and renamed over the destination only by commit(), so an interrupted
 // tool never leaves a half-written file that Make would take as up to date.
-// The path "-" writes to stdout directly (nothing to rename).
+// The path "-" writes to stdout directly (nothing to rename), and so does an
+// existing non-regular file such as /dev/null or a FIFO (written through,
+// never replaced).
 #pragma once
 #include <fstream>
 #include <memory>
@@ -25,6 +27,7 @@ class AtomicFile {
   std::string path_, tmp_;
   std::unique_ptr<std::ofstream> file_;
   bool committed_ = false;
+  bool direct_ = false;  // non-regular destination: no temporary, no rename
 };
 
 // Convenience: writes `content` to `path` atomically.

@@ -32,7 +32,8 @@ void check_declared_outputs() {
       continue;
     }
     std::error_code ec;
-    const std::string key = std::filesystem::weakly_canonical(*path, ec).string();
+    const std::string key =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(*path), ec).string();
     if (ec) continue;
     struct stat st;
     const bool special = ::stat(path->c_str(), &st) == 0 && !S_ISREG(st.st_mode);
@@ -122,7 +123,7 @@ int main(int argc, char** argv) {
             return "must be a finite number, got " + text;
           return {};
         },
-        "FINITE");
+        "");
     for (CLI::Option* o : app.get_options())
       if (o->get_type_name().find("FLOAT") != std::string::npos) o->check(finite);
     app.parse(argc, argv);

@@ -41,13 +41,28 @@ GA_LIST="22 22.5 23" run w1 r1 > shorten.log 2>&1 || { cat shorten.log; fail "ma
 # Interrupted during grow, then resumed: same final bytes.
 # The tiny grow lasts a fraction of a second, so the kill can miss it on a
 # busy machine: then start over (at most 5 tries) rather than pass untested.
+# The grow to end is found among this pipeline's own descendants (by parent
+# pid) and killed by its pid: never by a name pattern, which could hit another
+# run's grow on the same machine.
+grow_of() {  # grow_of PID: pid of a grow below PID writing w2's first segment
+  local c
+  for c in $(pgrep -P "$1"); do
+    if [ "$(cat /proc/$c/comm 2>/dev/null)" = grow ] &&
+       tr '\0' ' ' < /proc/$c/cmdline 2>/dev/null | grep -q "w2/state-GA22.vtu"; then
+      echo "$c"; return 0
+    fi
+    grow_of "$c" && return 0
+  done
+  return 1
+}
 killed=0
 for try in 1 2 3 4 5; do
   rm -rf w2 r2
   run w2 r2 > make2.log 2>&1 &
   pid=$!
-  for _ in $(seq 1 400); do pgrep -f "grow .*w2/state-GA22.vtu" > /dev/null && break; sleep 0.02; done
-  pkill -f "grow .*w2/state-GA22.vtu" || true
+  gpid=
+  for _ in $(seq 1 400); do gpid=$(grow_of $pid) && break; sleep 0.02; done
+  [ -n "$gpid" ] && kill "$gpid" 2>/dev/null
   if ! wait $pid; then killed=1; break; fi
 done
 [ $killed -eq 1 ] || fail "could not interrupt the pipeline during grow in 5 tries"
