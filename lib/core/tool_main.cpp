@@ -125,7 +125,8 @@ int main(int argc, char** argv) {
         },
         "");
     for (CLI::Option* o : app.get_options())
-      if (o->get_type_name().find("FLOAT") != std::string::npos) o->check(finite);
+      // transform() puts the check first, ahead of the tool's range checks.
+      if (o->get_type_name().find("FLOAT") != std::string::npos) o->transform(finite);
     app.parse(argc, argv);
     cli::check_declared_outputs();
   } catch (const CLI::ParseError& e) {
