@@ -11,12 +11,16 @@ rows=$(($(wc -l <log.csv) - 1))
 awk -F, 'NR > 1 { if ($1 % 20 != 0) exit 1; for (i = 1; i <= 8; i++) if ($i !~ /^-?[0-9.e+-]+$/) exit 1 }' log.csv \
   || fail "bad log row"
 awk -F, 'NR == 2 && $3 != 22 { exit 1 }' log.csv || fail "first row is not at GA 22"
-if $PY -c "import meshio" 2>/dev/null; then
+# python3-meshio is installed by scripts/deps.sh: its absence is a failure.
+$PY -c "import meshio" || fail "python3-meshio is missing (scripts/deps.sh installs it)"
+{
   $PY -c "
 import meshio, sys
 m = meshio.read('s.vtu')
 assert 'velocity' in m.point_data and 'contact_anchor' in m.point_data
-assert abs(m.field_data['GA'][0] - 22.3) < 1e-12 if hasattr(m.field_data['GA'], '__len__') else True
+import numpy
+ga = numpy.ravel(m.field_data['GA'])
+assert ga.size == 1 and abs(ga[0] - 22.3) < 1e-12, m.field_data['GA']
 " || fail "meshio cannot read the output"
-fi
+}
 exit 0

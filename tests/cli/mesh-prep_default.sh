@@ -17,7 +17,9 @@ assert r["min_dihedral_deg"] > 10.0, r["min_dihedral_deg"]
 assert r["hemispheres"] == 2
 assert abs(r["long_axis"][0]) > 0.999
 PY
-if $PY -c "import meshio" 2>/dev/null; then
+# python3-meshio is installed by scripts/deps.sh: its absence is a failure.
+$PY -c "import meshio" || fail "python3-meshio is missing (scripts/deps.sh installs it)"
+{
   $PY - <<'PY' || fail "meshio cannot read the state"
 import meshio, json
 m = meshio.read("state.vtu")
@@ -30,7 +32,7 @@ for k in ("reference_position", "velocity", "distance_to_surface"):
 for k in ("tet_normal", "growth_mask"):
     assert k in m.cell_data, k
 PY
-fi
+}
 # Determinism (a coarser mesh keeps the test short): same bytes on a rerun
 # and for any --threads.
 "$BIN/mesh-prep" -q --surface-spacing 0.08 -o a.vtu

@@ -49,7 +49,9 @@ uv_sphere 16 24 11 > other.off
 expect_error 1 "different mesh" -- "$BIN/spangy" other.off --eigen-in eig.bin -q
 # Outputs are never overwritten silently.
 expect_error 2 "exists" -- "$BIN/spangy" sphere.off --eigenpairs 20 -o a.json
-if $PY -c "import meshio" 2>/dev/null; then
+# python3-meshio is installed by scripts/deps.sh: its absence is a failure.
+$PY -c "import meshio" || fail "python3-meshio is missing (scripts/deps.sh installs it)"
+{
   $PY -c "
 import meshio, sys
 m = meshio.read('v.vtu')
@@ -59,5 +61,5 @@ for k in ['mean_curvature', 'dominant_band', 'band_0', 'band_1']:
     assert k in d, k
 assert d['dominant_band'].dtype.kind == 'i', d['dominant_band'].dtype
 " || fail "meshio cannot read the vertex output"
-fi
+}
 echo ok

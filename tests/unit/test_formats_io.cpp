@@ -1,10 +1,14 @@
 // Round trips for every format, and hand-written (or meshio-written) files
 // as independent references for the readers; one test per bad-input class.
 #include <gtest/gtest.h>
+#include <omp.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <clocale>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -106,8 +110,47 @@ TEST(RoundTrip, VtuIsExactWithAllArrays) {
   expect_same_arrays(m.field_data, r.field_data);
 }
 
-TEST(RoundTrip, VtuBytesAreDeterministic) {
-  EXPECT_EQ(to_bytes(vtu_format(), tet_mesh()), to_bytes(vtu_format(), tet_mesh()));
+// The bytes do not depend on the writing process's history: a forked child
+// whose heap was first filled with garbage (so uninitialised memory or
+// padding that leaked into the file would show), under another numeric
+// locale and another thread count, writes what this process writes.
+TEST(RoundTrip, VtuBytesDoNotDependOnTheProcess) {
+  const std::string here = to_bytes(vtu_format(), tet_mesh());
+  int fd[2];
+  ASSERT_EQ(::pipe(fd), 0);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::close(fd[0]);
+    for (int i = 0; i < 64; ++i) {  // recycled blocks full of 0xA5
+      std::vector<char*> blocks;
+      for (std::size_t n = 16; n < (1u << 20); n *= 2) {
+        blocks.push_back(static_cast<char*>(std::malloc(n)));
+        std::memset(blocks.back(), 0xA5, n);
+      }
+      for (char* b : blocks) std::free(b);
+    }
+    std::setlocale(LC_ALL, "C.UTF-8");
+    omp_set_num_threads(3);
+    const std::string there = to_bytes(vtu_format(), tet_mesh());
+    std::size_t off = 0;
+    while (off < there.size()) {
+      const ssize_t w = ::write(fd[1], there.data() + off, there.size() - off);
+      if (w <= 0) ::_exit(2);
+      off += static_cast<std::size_t>(w);
+    }
+    ::_exit(0);
+  }
+  ::close(fd[1]);
+  std::string there;
+  char buf[4096];
+  for (ssize_t r; (r = ::read(fd[0], buf, sizeof buf)) > 0;) there.append(buf, buf + r);
+  ::close(fd[0]);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(there.size(), here.size());
+  EXPECT_TRUE(there == here) << "the child's VTU bytes differ";
 }
 
 TEST(RoundTrip, VtuLargeArraysSpanSeveralBlocks) {
