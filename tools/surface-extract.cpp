@@ -13,7 +13,7 @@ namespace foldkit::cli {
 
 namespace {
 struct Options {
-  std::string input, output, format, bll_model, hemisphere = "both";
+  std::string input, output, format, bll_model, hemisphere = "both", frame = "bll";
 } opt;
 
 std::string num(double v, const char* f = "%.6g") {
@@ -39,7 +39,12 @@ ToolSpec spec() {
           "SPANGY, volume defined); the zoom stays that of the whole brain.\n\n"
           "Field data written: GA, t, zoom (mm per model unit), bll_mm, bll_model (0 wang, "
           "1 tallinen), area_mm2, volume_ml, long_axis_x/_y/_z, hemisphere (0 both, 1 left, "
-          "2 right), cap_area_mm2; point data state_vertex (-1 for cut vertices).",
+          "2 right), cap_area_mm2, frame (0 bll, 1 subject), subject_scale and cog_x/_y/_z "
+          "(mesh-prep's normalisation); point data state_vertex (-1 for cut vertices).\n\n"
+          "--frame subject writes the positions in the input mesh's own coordinates and units "
+          "(the inverse of mesh-prep's normalisation, input = cog + maxd x), so the GA-22 "
+          "surface overlays the MRI it came from and later states show the model's growth in "
+          "that frame; the fields (area_mm2, volume_ml, zoom) stay those of the mm surface.",
           {kStudy}};
 }
 
@@ -57,12 +62,18 @@ void usage(CLI::App& app) {
                  "both | left | right (left/right: whole brains, cut at the midplane and capped)")
       ->check(CLI::IsMember({"both", "left", "right"}))
       ->capture_default_str();
+  app.add_option("--frame", opt.frame,
+                 "bll: mm, zoomed to the BLL model (for measures); subject: the input mesh's own "
+                 "coordinates and units (overlays the MRI; no zoom)")
+      ->check(CLI::IsMember({"bll", "subject"}))
+      ->capture_default_str();
 }
 
 void run() {
   ExtractOptions eo;
   if (!opt.bll_model.empty()) eo.bll_model = parse_bll_model(opt.bll_model);
   eo.hemisphere = parse_hemisphere(opt.hemisphere);
+  eo.frame = parse_frame(opt.frame);
   const State s = read_state(opt.input);
   const Mesh m = with_context(opt.input, [&] { return extract_surface(s, eo); });
   with_context("writing " + opt.output, [&] { write_mesh(m, opt.output, opt.format); });

@@ -198,6 +198,12 @@ Clipped clip_and_cap(const Points& x, const Tris& faces, int axis, double offset
 
 }  // namespace
 
+Frame parse_frame(const std::string& name) {
+  if (name == "bll") return Frame::Bll;
+  if (name == "subject") return Frame::Subject;
+  throw Error("unknown frame '" + name + "' (bll or subject)");
+}
+
 Mesh extract_surface(const State& s, const ExtractOptions& opt) {
   const Tris faces = boundary_faces(s.tets);
   if (faces.rows() == 0) throw Error("the state's tet mesh has no boundary faces");
@@ -260,6 +266,14 @@ Mesh extract_surface(const State& s, const ExtractOptions& opt) {
                             : opt.hemisphere == Hemisphere::Left ? 1.0
                                                                  : 2.0);
   m.set_field("cap_area_mm2", c.cap_area * zoom * zoom);
+  m.set_field("frame", opt.frame == Frame::Subject ? 1.0 : 0.0);
+  m.set_field("subject_scale", s.maxd);
+  m.set_field("cog_x", s.cog.x());
+  m.set_field("cog_y", s.cog.y());
+  m.set_field("cog_z", s.cog.z());
+  if (opt.frame == Frame::Subject)
+    for (std::size_t i = 0; i < c.points.size(); ++i)
+      m.points.row(static_cast<Eigen::Index>(i)) = (s.cog + s.maxd * c.points[i]).transpose();
   return m;
 }
 

@@ -38,9 +38,20 @@ enum class Hemisphere { Both, Left, Right };
 Hemisphere parse_hemisphere(const std::string& name);  // "both" | "left" | "right"
 std::string to_string(Hemisphere h);
 
+// Where the written positions live.
+//   Bll      model positions times the zoom: mm, the surface's BLL equals the
+//            BLL model at its GA (the measures' frame: GI, SPANGY, volume)
+//   Subject  the inverse of mesh-prep's normalisation, cog + maxd x: the
+//            input mesh's own coordinates and units, so the reference state
+//            overlays the MRI it came from exactly, and a grown state shows
+//            the model's growth in that frame (no zoom to a BLL model)
+enum class Frame { Bll, Subject };
+Frame parse_frame(const std::string& name);  // "bll" | "subject"
+
 struct ExtractOptions {
   std::optional<BllModel> bll_model;  // empty: the state's, else Wang
   Hemisphere hemisphere = Hemisphere::Both;
+  Frame frame = Frame::Bll;
 };
 
 // +1 when the left hemisphere is x[axis] > offset, -1 when below (axis 0, 1, 2).
@@ -50,12 +61,15 @@ double left_side_sign(int midplane_axis);
 BllModel effective_bll_model(const State& s, const ExtractOptions& opt);
 
 // Returns a triangle Mesh:
-//   points   #V x 3 positions, mm (compacted: only surface vertices)
+//   points   #V x 3 positions, mm (compacted: only surface vertices); with
+//            Frame::Subject in the input's units and coordinates instead
+//            (the fields below stay those of the mm surface)
 //   cells    #F x 3 outward triangles
 //   field    GA, t, zoom (mm per model unit), bll_mm (the model's BLL at GA),
 //            bll_model (0 Wang, 1 Tallinen), area_mm2, volume_ml,
 //            long_axis_x/_y/_z (unit), hemisphere (0 both, 1 left, 2 right),
-//            cap_area_mm2 (0 for the whole brain)
+//            cap_area_mm2 (0 for the whole brain), frame (0 bll, 1 subject),
+//            subject_scale (maxd: input units per model unit), cog_x/_y/_z
 //   point    state_vertex: index of each vertex in the state (-1 for vertices
 //            created on the cut), Int32
 // Throws Error when the state has no boundary, the surface has zero extent
