@@ -10,8 +10,8 @@ include pipelines/common.mk
 HI        ?= 2.48
 GA        ?= 22 24 26 28 29 30 32 34
 PICTURES  ?= 22 29 32 34
-W         ?= build/work/demo
-R         ?= build/demo
+W         ?= build/work/demo$(brain_suffix)
+R         ?= build/demo$(brain_suffix)
 PREP_OPTS ?=
 # --dt-scale 3: on this mesh (spacing 0.05) the measures at 29 and 34 GW
 # agree with dt-scale 0.5 and 1 within 0.1% at a third of the cost, and the
@@ -27,13 +27,17 @@ GIS      := $(GA:%=$(W)/gi-GA%.json)
 SPECTRA  := $(GA:%=$(W)/spangy-GA%.json)
 PNGS     := $(PICTURES:%=$(R)/surface-GA%.png)
 
-all: $(R)/table.md $(R)/volume_fit.json $(PNGS)
+all: $(R)/table.md $(R)/volume_fit.json $(PNGS) $(R)/brain.txt
 	@cat $(R)/table.txt
 
-$(W)/state-GA$(firstword $(GA)).vtu: $(BIN)/mesh-prep
+$(R)/brain.txt: $(brain_prereq)
 	@mkdir -p $(@D)
-	@echo "[demo] mesh-prep: default brain at GA $(firstword $(GA))"
-	@$(BIN)/mesh-prep $(PREP_OPTS) $(Q) -o $@
+	@echo "brain: $(BRAIN_LABEL)$(if $(BRAIN_OPTS),; mesh-prep options $(BRAIN_OPTS))" > $@
+
+$(W)/state-GA$(firstword $(GA)).vtu: $(BIN)/mesh-prep $(brain_prereq)
+	@mkdir -p $(@D)
+	@echo "[demo] mesh-prep: $(BRAIN_LABEL) at GA $(firstword $(GA))"
+	@$(BIN)/mesh-prep $(brain_args) $(PREP_OPTS) $(Q) -o $@
 
 define grow_rule
 $(W)/state-GA$(2).vtu: $(W)/state-GA$(1).vtu $(BIN)/grow
@@ -65,6 +69,8 @@ $(R)/volume_fit.json: $(SURFACES) $(BIN)/volume-fit
 $(R)/table.md: $(SURFACES) $(GIS) $(SPECTRA) $(BIN)/study-table
 	@mkdir -p $(@D)
 	@$(BIN)/study-table $(foreach g,$(GA),$(HI),$(W)/surface-GA$(g).vtu,$(W)/gi-GA$(g).json,$(W)/spangy-GA$(g).json) \
-	  $(Q) --markdown $@ --csv $(R)/table.csv > $(R)/table.txt
+	  $(Q) --markdown $@.tmp --csv $(R)/table.csv > $(R)/table.txt.tmp
+	@{ echo "Brain: $(BRAIN_LABEL)"; echo; cat $@.tmp; } > $@ && rm $@.tmp
+	@{ echo "brain: $(BRAIN_LABEL)"; cat $(R)/table.txt.tmp; } > $(R)/table.txt && rm $(R)/table.txt.tmp
 
 .PHONY: all

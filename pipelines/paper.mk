@@ -14,8 +14,8 @@ HI     ?= 0.74 1.48 1.98 2.48 2.98 5.96
 GA     ?= 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40
 VOL_HI ?= 2.48
 MORPHO_GA ?= 29 32 34 36 40
-W      ?= build/work/paper
-R      ?= results/paper
+W      ?= build/work/paper$(brain_suffix)
+R      ?= results/paper$(brain_suffix)
 Q      := --quiet --force
 # N = 1700, not the study's 1500: on this brain lambda_1500 / lambda_1 is
 # 977-1065 depending on the mesh (P1 eigenvalues converge from above), so
@@ -41,10 +41,10 @@ spacing = $(or $(SPACING_$(1)),$(call spacing_rule,$(1)))
 run = $(W)/Hi$(1)-s$(call spacing,$(1))
 
 define hi_rules
-$(call run,$(1))/GA$(firstword $(GA))/state.vtu: $(BIN)/mesh-prep
+$(call run,$(1))/GA$(firstword $(GA))/state.vtu: $(BIN)/mesh-prep $(brain_prereq)
 	@mkdir -p $$(@D)
-	@echo "[paper] Hi $(1): mesh-prep (surface spacing $(call spacing,$(1)))"
-	@/usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/mesh-prep --surface-spacing $(call spacing,$(1)) $(Q) -o $$@
+	@echo "[paper] Hi $(1): mesh-prep $(BRAIN_LABEL) (surface spacing $(call spacing,$(1)))"
+	@/usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/mesh-prep $(brain_args) --surface-spacing $(call spacing,$(1)) $(Q) -o $$@
 endef
 
 define grow_rule
@@ -83,7 +83,8 @@ all: $(R)/table.csv $(R)/folding_power.md $(R)/volume_fit.json $(R)/morphology.p
 
 $(R)/table.csv $(R)/folding_power.md &: $(measures) $(BIN)/study-table
 	@mkdir -p $(R)
-	@$(BIN)/study-table $(rows) $(Q) --csv $(R)/table.csv --markdown $(R)/table.md --folding-table $(R)/folding_power.md > /dev/null
+	@$(BIN)/study-table $(rows) $(Q) --csv $(R)/table.csv --markdown $(R)/table.md.tmp --folding-table $(R)/folding_power.md.tmp > /dev/null
+	@for f in table folding_power; do { echo "Brain: $(BRAIN_LABEL)"; echo; cat $(R)/$$f.md.tmp; } > $(R)/$$f.md && rm $(R)/$$f.md.tmp; done
 
 $(R)/volume_fit.json: $(vol_wang) $(vol_tall) $(BIN)/volume-fit
 	@mkdir -p $(R)
