@@ -1,16 +1,15 @@
 // render: draws a triangle surface to PNG with the built-in software
 // rasteriser (no display, no external renderer).
-#include <cmath>
-#include <sstream>
-
 #include "core/cli.hpp"
 #include "core/error.hpp"
 #include "io/mesh_io.hpp"
-#include "mesh/boundary.hpp"
-#include "render/bitmap_font.hpp"
-#include "render/colormap.hpp"
+#include "render/colour_name.hpp"
+#include "render/drawable_surface.hpp"
+#include "render/figure_layout.hpp"
+#include "render/overlays.hpp"
 #include "render/png_write.hpp"
 #include "render/rasterise.hpp"
+#include "render/vertex_colouring.hpp"
 
 namespace foldkit::cli {
 
@@ -23,35 +22,6 @@ int width = 800, height = 600, supersample = 3, font_scale = 0;
 double zoom = 1, fixed_scale = 0, azimuth = 0, elevation = 0, ao = 0.7, clip_quantile = 0.95;
 double scale_bar_mm = 0;
 bool colorbar = false;
-
-Rgb parse_color(const std::string& s, const std::string& option) {
-  if (s == "white") return {1, 1, 1};
-  if (s == "black") return {0, 0, 0};
-  if (s == "grey" || s == "gray") return {0.5, 0.5, 0.5};
-  std::string h = s[0] == '#' ? s.substr(1) : s;
-  if (h.size() == 3) h = {h[0], h[0], h[1], h[1], h[2], h[2]};
-  if (h.size() != 6 || h.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
-    throw UsageError(option + ": '" + s + "' is not a colour (white, black, grey, #rgb, #rrggbb)");
-  unsigned v = std::stoul(h, nullptr, 16);
-  return {((v >> 16) & 255) / 255.0, ((v >> 8) & 255) / 255.0, (v & 255) / 255.0};
-}
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
-
-void fill_rect(Image& im, int x0, int y0, int x1, int y1, Rgb c) {
-  for (int y = std::max(0, y0); y < std::min(im.height, y1); ++y)
-    for (int x = std::max(0, x0); x < std::min(im.width, x1); ++x) {
-      std::uint8_t* p = im.at(x, y);
-      p[0] = static_cast<std::uint8_t>(std::lround(c.r * 255));
-      p[1] = static_cast<std::uint8_t>(std::lround(c.g * 255));
-      p[2] = static_cast<std::uint8_t>(std::lround(c.b * 255));
-    }
-}
 }  // namespace
 
 ToolSpec spec() {
@@ -131,121 +101,36 @@ void usage(CLI::App& app) {
 void run() {
   const View view = parse_view(view_name);
   const Axes axes = parse_axes(axes_name);
-  const Rgb bg = parse_color(background, "--background");
   RenderOptions opts;
   opts.width = width, opts.height = height, opts.supersample = supersample;
-  opts.background = bg;
-  opts.surface = parse_color(surface_color, "--surface-color");
+  opts.background = parse_colour(background, "--background");
+  opts.surface = parse_colour(surface_color, "--surface-color");
   opts.ambient_occlusion = ao;
   if (range.size() == 2 && !(range[0] < range[1]))
     throw UsageError("--range: MIN must be below MAX");
   if (!color_by.empty() && colormap_name != "auto") parse_colormap(colormap_name);
 
-  Mesh m = read_mesh(input);
-  Tris F;
-  if (m.is_tet()) {
-    F = boundary_faces(Tets(m.cells));
-  } else if (m.is_surface()) {
-    F = Tris(m.cells);
-  } else {
-    throw Error(input + ": no triangles or tetrahedra to draw");
-  }
-  if (F.rows() == 0) throw Error(input + ": the surface has no triangles");
+  const Mesh m = read_mesh(input);
+  const Tris F = drawable_triangles(m, input);
+  VertexColouring col;
+  if (!color_by.empty())
+    col = colour_vertices(colour_array(m, color_by, input).values, colormap_name, range,
+                          clip_quantile);
 
-  std::vector<Rgb> colors;
-  bool nearest = false;
-  ColorMapKind kind = ColorMapKind::Diverging;
-  double lo = 0, hi = 1;
-  if (!color_by.empty()) {
-    if (!m.point_data.count(color_by) && m.cell_data.count(color_by))
-      throw Error(input + ": '" + color_by +
-                  "' is a cell array; --color-by draws point arrays only");
-    const DataArray& a =
-        with_context(input, [&]() -> const DataArray& { return m.point_array(color_by, 1); });
-    if (colormap_name == "auto") {
-      bool signed_data = false, positive = false;
-      for (double v : a.values) signed_data |= v<0, positive |= v> 0;
-      kind = looks_categorical(a.values) ? ColorMapKind::Categorical
-             : (signed_data && positive) ? ColorMapKind::Diverging
-                                         : ColorMapKind::Sequential;
-    } else {
-      kind = parse_colormap(colormap_name);
-    }
-    if (range.size() == 2) {
-      lo = range[0], hi = range[1];
-    } else if (kind == ColorMapKind::Diverging) {
-      hi = symmetric_clip_range(a.values, clip_quantile), lo = -hi;
-    } else if (kind == ColorMapKind::Sequential) {
-      lo = *std::min_element(a.values.begin(), a.values.end());
-      hi = *std::max_element(a.values.begin(), a.values.end());
-      if (!(lo < hi)) hi = lo + 1;
-    }
-    colors.resize(a.values.size());
-    for (std::size_t i = 0; i < colors.size(); ++i)
-      colors[i] = kind == ColorMapKind::Categorical ? categorical_color(a.values[i])
-                  : kind == ColorMapKind::Diverging ? diverging_color(a.values[i], lo, hi)
-                                                    : sequential_color(a.values[i], lo, hi);
-    nearest = kind == ColorMapKind::Categorical;
-  }
+  const FigureLayout layout =
+      figure_layout(width, height, font_scale, !title.empty(), colorbar && !color_by.empty());
+  const Camera cam =
+      figure_camera(view, azimuth, elevation, axes, m.points, layout, fixed_scale, zoom);
+  Image im = rasterise(m.points, F, cam, opts, col.colours, col.nearest);
 
-  const int fs = font_scale > 0 ? font_scale : std::max(1, height / 300);
-  const int text_h = 10 * fs;
-  Camera cam = view_camera(view, azimuth, elevation, axes);
-  // Leave room for the title and the colour bar when fitting.
-  const int reserved_top = title.empty() ? 0 : text_h + 2 * fs;
-  const int reserved_bottom = colorbar && !color_by.empty() ? 2 * text_h + 4 * fs : 0;
-  if (fixed_scale > 0) {
-    centre_camera(cam, m.points);
-    cam.mm_per_pixel = fixed_scale / zoom;
-  } else {
-    fit_camera(cam, m.points, width, std::max(1, height - reserved_top - reserved_bottom), 0.04,
-               zoom);
-  }
-  // Shift the picture to the middle of the free area.
-  cam.centre_up += 0.5 * (reserved_bottom - reserved_top) * cam.mm_per_pixel;
-
-  Image im = rasterise(m.points, F, cam, opts, colors, nearest);
-
-  const double lum = 0.3 * bg.r + 0.59 * bg.g + 0.11 * bg.b;
-  const Rgb ink = lum > 0.5 ? Rgb{0.1, 0.1, 0.1} : Rgb{0.92, 0.92, 0.92};
-  if (!title.empty()) draw_text(im, title, 2 * fs, 2 * fs, fs, ink);
-  if (reserved_bottom > 0) {
-    const int bw = std::min(width - 4 * fs, std::max(60, width / 2));
-    const int x0 = (width - bw) / 2, y0 = height - reserved_bottom + 2 * fs;
-    if (kind == ColorMapKind::Categorical) {
-      // One swatch per label from -6 to 6.
-      const int nlab = 13, sw = bw / nlab;
-      for (int k = 0; k < nlab; ++k) {
-        int label = k - 6;
-        fill_rect(im, x0 + k * sw, y0, x0 + (k + 1) * sw - fs, y0 + text_h,
-                  categorical_color(label));
-        std::string s = std::to_string(label);
-        draw_text(im, s, x0 + k * sw + (sw - fs - text_width(s, fs)) / 2, y0 + text_h + fs, fs,
-                  ink);
-      }
-    } else {
-      for (int x = 0; x < bw; ++x) {
-        double v = lo + (hi - lo) * (x + 0.5) / bw;
-        Rgb c = kind == ColorMapKind::Diverging ? diverging_color(v, lo, hi)
-                                                : sequential_color(v, lo, hi);
-        fill_rect(im, x0 + x, y0, x0 + x + 1, y0 + text_h, c);
-      }
-      std::string l = fmt(lo), h = fmt(hi), name = color_by;
-      draw_text(im, l, x0, y0 + text_h + fs, fs, ink);
-      draw_text(im, h, x0 + bw - text_width(h, fs), y0 + text_h + fs, fs, ink);
-      draw_text(im, name, x0 + (bw - text_width(name, fs)) / 2, y0 + text_h + fs, fs, ink);
-    }
-  }
-  if (scale_bar_mm > 0) {
-    int len = static_cast<int>(std::lround(scale_bar_mm / cam.mm_per_pixel));
-    std::string s = fmt(scale_bar_mm) + " mm";
-    int x1 = width - 3 * fs, x0 = x1 - len, y1 = height - 3 * fs - reserved_bottom;
-    fill_rect(im, x0, y1 - fs, x1, y1 + fs, ink);
-    draw_text(im, s, x1 - std::max(len, text_width(s, fs)), y1 - fs - text_h, fs, ink);
-  }
+  const Rgb ink = ink_for(opts.background);
+  if (!title.empty()) draw_title(im, layout, title, ink);
+  if (layout.reserved_bottom > 0)
+    draw_colour_bar(im, layout, col.kind, col.lo, col.hi, color_by, ink);
+  if (scale_bar_mm > 0) draw_scale_bar(im, layout, scale_bar_mm, cam.mm_per_pixel, ink);
   png_write(im, output);
   info("drew " + std::to_string(F.rows()) + " triangles, " + view_name + " view, " +
-       fmt(cam.mm_per_pixel) + " mm per pixel -> " + output);
+       short_number(cam.mm_per_pixel) + " mm per pixel -> " + output);
 }
 
 }  // namespace foldkit::cli
