@@ -1,24 +1,15 @@
 // mesh-prep: the reference state of a growth run at GA 22 (docs/design.md section 4)
 // from the built-in default brain, a closed surface or a tet mesh.
 #include <chrono>
-#include <cstdio>
 #include <iostream>
-#include <nlohmann/json.hpp>
-#include <sstream>
-#include <vector>
 
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
-#include "io/mesh_io.hpp"
 #include "io/state_io.hpp"
-#include "mesh/check_closed_surface.hpp"
 #include "mesh/mesh_quality.hpp"
-#include "meshing/default_brain.hpp"
-#include "meshing/prepare_state.hpp"
-#include "meshing/tetrahedralise.hpp"
-#include "model/growth_schedule.hpp"
+#include "meshing/mesh_prep.hpp"
 #include "model/state.hpp"
 
 namespace foldkit::cli {
@@ -43,18 +34,6 @@ int g_hemispheres = 0;
 CLI::Option *g_opt_surface = nullptr, *g_opt_surface_mm = nullptr, *g_opt_half = nullptr,
             *g_opt_hemi = nullptr;
 
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
-int parse_axis(const std::string& a) {
-  if (a == "x") return 0;
-  if (a == "y") return 1;
-  if (a == "z") return 2;
-  throw UsageError("--midplane-axis must be x, y or z, not '" + a + "'");
-}
 }  // namespace
 
 ToolSpec spec() {
@@ -135,144 +114,44 @@ void usage(CLI::App& app) {
 
 void run() {
   const auto start = std::chrono::steady_clock::now();
-  if (!g_input.empty() && g_half) throw UsageError("--half applies to the default brain only");
-  const int axis = parse_axis(g_midplane_axis);
-
-  TetrahedraliseOptions topt;
-  topt.surface_spacing = g_opt_surface_mm->count() ? mm_to_model(g_surface_mm) : g_surface;
-  topt.interior_spacing = std::max(g_interior, topt.surface_spacing);
-  topt.fine_depth = g_fine_depth;
-  topt.grading = g_grading;
-  topt.optimise = !g_no_optimise;
-  topt.sliver_bound_deg = g_sliver;
-
-  PrepareOptions popt;
-  popt.distance = parse_distance_method(g_distance);
-  popt.growth_mask = g_mask == "basal" ? GrowthMask::Basal : GrowthMask::Uniform;
+  MeshPrepArgs args;
+  args.input = g_input, args.half = g_half;
+  args.surface_spacing = g_surface, args.surface_spacing_given = g_opt_surface->count() > 0;
+  if (g_opt_surface_mm->count()) args.surface_spacing_mm = g_surface_mm;
+  args.interior_spacing = g_interior, args.fine_depth = g_fine_depth, args.grading = g_grading;
+  args.optimise = !g_no_optimise, args.sliver_bound_deg = g_sliver;
+  // Parsed here rather than in plan_mesh_prep: the reference makes the linker
+  // take distance_to_surface.o before tetrahedralise.o, and the two objects'
+  // copies of an inline CGAL function round differently in the last bit, so
+  // this keeps distance_to_surface (and every state) byte for byte as before.
+  args.distance = parse_distance_method(g_distance);
+  args.growth_mask = g_mask;
+  if (g_opt_hemi->count()) args.hemispheres = g_hemispheres;
+  args.midplane_axis = g_midplane_axis, args.midplane_offset = g_midplane_offset;
+  const MeshPrepPlan plan = plan_mesh_prep(args);
 
   // Mesh_3 reports no progress of its own: the bar moves by stage, weighted
   // by their usual share of the time (meshing most).
   Progress progress("mesh-prep", 100.0, quiet(), 25.0);
-  Points V;
-  Tets T;
-  std::string source;
-  if (g_input.empty()) {
-    DefaultBrainShape shape;
-    shape.half = g_half;
-    source = g_half ? "default brain (half)" : "default brain";
-    Eigen::Vector3d c;
-    double r;
-    default_brain_bounding_ball(shape, c, r);
-    info("meshing the " + source + ", surface spacing " + fmt("%.4g", topt.surface_spacing) +
-         ", interior " + fmt("%.4g", topt.interior_spacing) + " model units");
-    tetrahedralise_implicit(
-        [&](const Eigen::Vector3d& p) { return default_brain_implicit(p, shape); }, c, r, topt, V,
-        T);
-    popt.hemispheres = g_opt_hemi->count() ? g_hemispheres : (g_half ? 1 : 2);
-    if (popt.hemispheres == 2 && g_half)
-      throw UsageError("--half gives one hemisphere; --hemispheres 2 contradicts it");
-    // The default brain's midplane is y = 0 in its own coordinates.
-    popt.midplane_axis = 1;
-    popt.midplane_offset = 0.0;
-    popt.midplane_in_input_units = true;
-  } else {
-    source = g_input;
-    Mesh m = read_mesh(g_input);
-    popt.hemispheres = g_opt_hemi->count() ? g_hemispheres : 1;
-    popt.midplane_axis = axis;
-    popt.midplane_offset = g_midplane_offset;
-    if (m.is_surface()) {
-      const Tris F = m.cells;
-      with_context(g_input, [&] { check_closed_surface(m.points, F); });
-      const Eigen::RowVector3d c = m.points.colwise().mean();
-      const double maxd = (m.points.rowwise() - c).cwiseAbs().maxCoeff();
-      TetrahedraliseOptions o = topt;
-      for (double* l : {&o.surface_spacing, &o.interior_spacing, &o.fine_depth}) *l *= maxd;
-      o.grading = topt.grading;
-      info("meshing the surface of " + g_input + " (" + std::to_string(m.num_cells()) +
-           " triangles), surface spacing " + fmt("%.4g", o.surface_spacing) + " input units");
-      with_context(g_input, [&] { tetrahedralise_surface(m.points, F, o, V, T); });
-    } else {
-      if (g_opt_surface->count() || g_opt_surface_mm->count())
-        warn("INPUT is a tet mesh, used as is: spacing options are ignored");
-      // Nodes no tet uses (some exported meshes keep them) would float free
-      // in the simulation: drop them, keeping the others' order.
-      std::vector<int> id(static_cast<std::size_t>(m.num_points()), -1);
-      for (Eigen::Index i = 0; i < m.cells.size(); ++i) id[m.cells.data()[i]] = 0;
-      int n = 0;
-      for (int& k : id)
-        if (k == 0) k = n++;
-      if (n < m.num_points())
-        warn(g_input + ": dropping " + std::to_string(m.num_points() - n) +
-             " nodes used by no tetrahedron");
-      V.resize(n, 3);
-      for (Eigen::Index i = 0; i < m.num_points(); ++i)
-        if (id[i] >= 0) V.row(id[i]) = m.points.row(i);
-      T.resize(m.num_cells(), 4);
-      for (Eigen::Index t = 0; t < m.num_cells(); ++t)
-        for (int k = 0; k < 4; ++k) T(t, k) = id[m.cells(t, k)];
-    }
-  }
-
+  const TetMesh mesh = mesh_prep_input(plan, info, warn);
   progress.update(75.0, "preparing the reference state");
   PrepareReport rep;
-  State s = with_context(source, [&] { return prepare_state(V, T, popt, &rep); });
+  State s =
+      with_context(plan.source, [&] { return prepare_state(mesh.V, mesh.T, plan.prepare, &rep); });
   const MeshQuality q = mesh_quality(s.X, s.tets);
   progress.update(90.0, "writing");
   write_state(s, g_output);
   progress.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const std::string& line : mesh_prep_summary(rep, q, s, g_output, seconds)) info(line);
 
-  info(std::to_string(rep.nodes) + " nodes, " + std::to_string(rep.tets) + " tets, " +
-       std::to_string(rep.surface_triangles) + " surface triangles (" +
-       std::to_string(rep.surface_nodes) + " surface nodes, Euler characteristic " +
-       std::to_string(rep.surface_euler) + ")");
-  info("a = " + fmt("%.5f", rep.mesh_spacing) + " model units (" +
-       fmt("%.3f", model_to_mm(rep.mesh_spacing)) + " mm at 59 mm per unit); BLL " +
-       fmt("%.4f", rep.bll_model) + " model units = 59.0 mm at zoom " + fmt("%.3f", rep.zoom22_mm) +
-       " mm per unit; volume " + fmt("%.2f", rep.volume_ml_at_bll59) + " ml at BLL 59 mm");
-  info("quality: dihedral angle min " + fmt("%.2f", q.min_dihedral_deg) + ", median " +
-       fmt("%.2f", q.median_dihedral_deg) + ", max " + fmt("%.2f", q.max_dihedral_deg) +
-       " deg; radius-edge ratio median " + fmt("%.3f", q.median_radius_edge) + ", max " +
-       fmt("%.3f", q.max_radius_edge) + "; " + std::to_string(q.tets_below_10deg) +
-       " tets below 10 deg");
-  info("hemispheres " + std::to_string(s.hemispheres) + "; wrote " + g_output + " in " +
-       fmt("%.2f", seconds) + " s");
-
-  if (!g_report.empty()) {
-    nlohmann::ordered_json j;
-    j["source"] = source;
-    j["nodes"] = rep.nodes;
-    j["tets"] = rep.tets;
-    j["surface_triangles"] = rep.surface_triangles;
-    j["surface_nodes"] = rep.surface_nodes;
-    j["surface_euler_characteristic"] = rep.surface_euler;
-    j["mesh_spacing_model"] = rep.mesh_spacing;
-    j["mesh_spacing_mm"] = model_to_mm(rep.mesh_spacing);
-    j["bll_model"] = rep.bll_model;
-    j["zoom22_mm_per_model_unit"] = rep.zoom22_mm;
-    j["bll_mm"] = rep.bll_model * rep.zoom22_mm;
-    j["volume_model"] = rep.volume_model;
-    j["volume_ml"] = rep.volume_ml_at_bll59;
-    j["cog_input"] = {s.cog.x(), s.cog.y(), s.cog.z()};
-    j["maxd_input"] = s.maxd;
-    j["volume_input_units3"] = rep.volume_model * s.maxd * s.maxd * s.maxd;
-    j["min_dihedral_deg"] = q.min_dihedral_deg;
-    j["median_dihedral_deg"] = q.median_dihedral_deg;
-    j["max_dihedral_deg"] = q.max_dihedral_deg;
-    j["median_radius_edge"] = q.median_radius_edge;
-    j["max_radius_edge"] = q.max_radius_edge;
-    j["tets_below_10deg"] = q.tets_below_10deg;
-    j["hemispheres"] = s.hemispheres;
-    j["long_axis"] = {s.long_axis.x(), s.long_axis.y(), s.long_axis.z()};
-    j["seconds"] = seconds;
-    const std::string text = j.dump(2) + "\n";
-    if (g_report == "-")
-      std::cout << text;
-    else
-      write_file_atomic(g_report, text);
-  }
+  if (g_report.empty()) return;
+  const std::string text = mesh_prep_report_json(plan.source, rep, q, s, seconds);
+  if (g_report == "-")
+    std::cout << text;
+  else
+    write_file_atomic(g_report, text);
 }
 
 }  // namespace foldkit::cli
