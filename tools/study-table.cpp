@@ -2,10 +2,10 @@
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "measure/study_row_spec.hpp"
 #include "measure/study_table.hpp"
 
 #include <iostream>
-#include <sstream>
 
 namespace {
 std::vector<std::string> g_rows;
@@ -36,18 +36,8 @@ void usage(CLI::App& app) {
 void run() {
   std::vector<StudyRow> rows;
   for (const auto& spec : g_rows) {
-    std::vector<std::string> f;
-    std::stringstream ss(spec);
-    for (std::string part; std::getline(ss, part, ',');) f.push_back(part);
-    if (f.size() != 4)
-      throw UsageError("row '" + spec + "': expected HI_MM,SURFACE,GI_JSON,SPANGY_JSON");
-    double hi;
-    try {
-      hi = std::stod(f[0]);
-    } catch (const std::exception&) {
-      throw UsageError("row '" + spec + "': '" + f[0] + "' is not a thickness in mm");
-    }
-    rows.push_back(read_study_row(hi, f[1], f[2], f[3]));
+    const StudyRowSpec r = parse_study_row_spec(spec);
+    rows.push_back(read_study_row(r.hi_mm, r.surface, r.gi_json, r.spangy_json));
   }
   if (!g_csv.empty()) write_file_atomic(g_csv, study_csv(rows));
   if (!g_markdown.empty()) write_file_atomic(g_markdown, study_text(rows, true));
