@@ -1,6 +1,13 @@
 // Combinatorial and size summary of a triangle surface, for surface-check:
 // is it closed, manifold, in one piece, and how small is its smallest
 // triangle. Self-intersection is in self_intersections.hpp (CGAL).
+//
+// Unlike the checkers (check_closed_surface for mesh-prep, surface_check for
+// spangy) this reports rather than refuses: surface-check is the tool that
+// tells a user what is wrong with a surface, so every count is computed on
+// any triangle list with valid indices (open, non-manifold, misoriented,
+// in pieces, with repeated vertices). The edge counts and components come
+// from mesh/edge_topology.hpp; docs/design.md section 5.3.
 #pragma once
 #include <Eigen/Core>
 

@@ -2,11 +2,11 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <array>
 #include <limits>
 #include <vector>
 
 #include "core/error.hpp"
+#include "mesh/edge_topology.hpp"
 
 namespace foldkit {
 
@@ -39,23 +39,8 @@ double enclosed_volume(const Points& points, const Tris& tris) {
 }
 
 EdgeCounts boundary_edge_count(const Tris& tris) {
-  std::vector<std::array<int, 2>> e;
-  e.reserve(static_cast<std::size_t>(tris.rows()) * 3);
-  for (Eigen::Index f = 0; f < tris.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      int a = tris(f, k), b = tris(f, (k + 1) % 3);
-      e.push_back({std::min(a, b), std::max(a, b)});
-    }
-  std::sort(e.begin(), e.end());
-  EdgeCounts n;
-  for (std::size_t i = 0; i < e.size();) {
-    std::size_t j = i;
-    while (j < e.size() && e[j] == e[i]) ++j;
-    if (j - i == 1) ++n.boundary;
-    if (j - i > 2) ++n.nonmanifold;
-    i = j;
-  }
-  return n;
+  const EdgeTopology t = edge_topology(tris);
+  return {t.boundary, t.nonmanifold};
 }
 
 double extent_along(const Points& points, const Tris& tris, const Eigen::Vector3d& axis) {

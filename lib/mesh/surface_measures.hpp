@@ -23,7 +23,11 @@ double total_area(const Points& points, const Tris& tris);
 double enclosed_volume(const Points& points, const Tris& tris);
 
 // Number of edges used by exactly one triangle (0 for a closed surface) and
-// number of edges used by more than two (0 for a manifold).
+// number of edges used by more than two (0 for a manifold), from
+// mesh/edge_topology.hpp. Needed where a number is only meaningful on a
+// closed surface: volume-fit refuses a surface with either count non-zero
+// (its enclosed volume is undefined), gi warns about boundary edges (the
+// GI itself is defined on an open surface). docs/design.md section 5.3.
 struct EdgeCounts {
   long long boundary = 0, nonmanifold = 0;
 };

@@ -3,12 +3,12 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <vector>
 
 #include "core/error.hpp"
 #include "mesh/boundary.hpp"
+#include "mesh/edge_topology.hpp"
 #include "model/growth_schedule.hpp"
 
 namespace foldkit {
@@ -120,31 +120,22 @@ State prepare_state(const Points& V, const Tets& T, const PrepareOptions& opt,
     s.tet_normal.row(t) = n / l;
   }
 
-  // Mesh spacing a: mean length of the distinct surface edges.
+  // Mesh spacing a: mean length of the distinct surface edges, summed in
+  // (lexicographic) edge order. Only the edge list is needed here: the
+  // boundary of a tet mesh is closed by construction, so nothing is refused;
+  // its non-manifold edge count and Euler characteristic are reported
+  // (mesh-prep prints and writes the latter) as a sanity check on the input
+  // tet mesh (docs/design.md section 5.3).
   {
-    std::vector<std::array<int, 2>> e;
-    e.reserve(static_cast<std::size_t>(F.rows()) * 3);
-    for (Eigen::Index f = 0; f < F.rows(); ++f)
-      for (int k = 0; k < 3; ++k) {
-        int a = F(f, k), b = F(f, (k + 1) % 3);
-        e.push_back({std::min(a, b), std::max(a, b)});
-      }
-    std::sort(e.begin(), e.end());
-    std::size_t nonmanifold = 0, count = 0;
+    const EdgeTopology topo = edge_topology(F);
     double sum = 0;
-    for (std::size_t i = 0; i < e.size();) {
-      std::size_t j = i;
-      while (j < e.size() && e[j] == e[i]) ++j;
-      nonmanifold += j - i > 2;
-      sum += (s.X.row(e[i][0]) - s.X.row(e[i][1])).norm();
-      ++count;
-      i = j;
-    }
+    for (Eigen::Index e = 0; e < topo.num_edges(); ++e)
+      sum += (s.X.row(topo.edges(e, 0)) - s.X.row(topo.edges(e, 1))).norm();
+    const long count = static_cast<long>(topo.num_edges());
     s.mesh_spacing = sum / static_cast<double>(count);
     if (report) {
-      report->nonmanifold_edges = nonmanifold;
-      report->surface_euler =
-          static_cast<long>(sn.size()) - static_cast<long>(count) + static_cast<long>(F.rows());
+      report->nonmanifold_edges = static_cast<std::size_t>(topo.nonmanifold);
+      report->surface_euler = static_cast<long>(sn.size()) - count + static_cast<long>(F.rows());
     }
   }
   if (!(s.mesh_spacing > 0)) throw Error("mesh spacing is zero");
