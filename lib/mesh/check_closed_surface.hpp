@@ -1,4 +1,14 @@
 // Validity of a triangle surface as the boundary of a solid to mesh.
+//
+// mesh-prep needs it before tetrahedralising a surface (CGAL Mesh_3 through
+// meshing/tetrahedralise.hpp): the surface must bound a solid, i.e. be
+// closed (no boundary edge, else there is no inside), an edge- and
+// vertex-manifold (each edge in two triangles, each vertex one fan, else
+// the inside is ambiguous), consistently oriented (else inside and outside
+// swap across an edge), in one piece (one brain, one solid) and free of
+// self-intersections. Duplicate or unused vertices are harmless there and
+// allowed. Edges, orientation, components and fans come from
+// mesh/edge_topology.hpp; docs/design.md section 5.3.
 #pragma once
 #include <string>
 
