@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -10,26 +9,11 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "mesh/edge_topology.hpp"
 
 namespace foldkit {
 
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(static_cast<std::size_t>(n)) {
-    std::iota(parent.begin(), parent.end(), 0);
-  }
-  int find(int a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 std::string point(const Points& V, int i) {
   char b[96];
@@ -72,19 +56,21 @@ std::string near_copies(const Points& V, std::vector<int> rim) {
          d + "): nearly coincident copies of one point, merge them";
 }
 
-}  // namespace
-
-void surface_check(const Points& V, const Tris& F) {
+// Step 1: every index names a vertex.
+void check_indices(const Points& V, const Tris& F) {
   const int n = static_cast<int>(V.rows());
-  const Eigen::Index nf = F.rows();
-  if (nf == 0) throw Error("surface has no triangles");
-  for (Eigen::Index f = 0; f < nf; ++f)
+  if (F.rows() == 0) throw Error("surface has no triangles");
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k)
       if (F(f, k) < 0 || F(f, k) >= n)
         throw Error("triangle " + std::to_string(f) + " has vertex index " +
                     std::to_string(F(f, k)) + " out of range 0.." + std::to_string(n - 1));
+}
 
-  // Degenerate triangles.
+// Step 2: no triangle repeats a vertex or has zero area (below 1e-12 times
+// the mean): the cotangent Laplacian divides by triangle areas.
+void check_degenerate_triangles(const Points& V, const Tris& F) {
+  const Eigen::Index nf = F.rows();
   std::vector<double> area(static_cast<std::size_t>(nf));
   double total = 0;
   for (Eigen::Index f = 0; f < nf; ++f) {
@@ -92,127 +78,118 @@ void surface_check(const Points& V, const Tris& F) {
     area[f] = 0.5 * (p1 - p0).cross(p2 - p0).norm();
     total += area[f];
   }
-  {
-    const double tiny = 1e-12 * total / static_cast<double>(nf);
-    std::vector<std::string> bad;
-    std::size_t count = 0;
-    for (Eigen::Index f = 0; f < nf; ++f) {
-      bool repeated = F(f, 0) == F(f, 1) || F(f, 1) == F(f, 2) || F(f, 0) == F(f, 2);
-      if (repeated || !(area[f] > tiny)) {
-        if (bad.size() < 5) bad.push_back(std::to_string(f));
-        ++count;
-      }
+  const double tiny = 1e-12 * total / static_cast<double>(nf);
+  std::vector<std::string> bad;
+  std::size_t count = 0;
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    bool repeated = F(f, 0) == F(f, 1) || F(f, 1) == F(f, 2) || F(f, 0) == F(f, 2);
+    if (repeated || !(area[f] > tiny)) {
+      if (bad.size() < 5) bad.push_back(std::to_string(f));
+      ++count;
     }
-    if (count)
-      throw Error(std::to_string(count) +
-                  " degenerate (zero-area) triangle(s): " + list(bad, count));
   }
+  if (count)
+    throw Error(std::to_string(count) + " degenerate (zero-area) triangle(s): " + list(bad, count));
+}
 
-  std::vector<char> used(static_cast<std::size_t>(n), 0);
-  for (Eigen::Index f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) used[F(f, k)] = 1;
-
-  // Coincident vertices (identical coordinates): copy[i] = the first used
-  // vertex (in index order) at the position of vertex i, -1 when that is i
-  // itself or there is none.
+// Coincident vertices (identical coordinates): copy[i] = the first used
+// vertex (in index order) at the position of vertex i, -1 when that is i
+// itself or there is none. #V.
+std::vector<int> coincident_copies(const Points& V, const std::vector<char>& used) {
+  const int n = static_cast<int>(V.rows());
   std::vector<int> copy(static_cast<std::size_t>(n), -1);
-  {
-    std::vector<int> order(static_cast<std::size_t>(n));
-    std::iota(order.begin(), order.end(), 0);
-    auto less = [&](int a, int b) {
-      for (int k = 0; k < 3; ++k)
-        if (V(a, k) != V(b, k)) return V(a, k) < V(b, k);
-      return a < b;
-    };
-    std::sort(order.begin(), order.end(), less);
-    auto same = [&](int a, int b) {
-      return V(a, 0) == V(b, 0) && V(a, 1) == V(b, 1) && V(a, 2) == V(b, 2);
-    };
-    for (int i = 0; i < n;) {
-      int j = i + 1;
-      while (j < n && same(order[i], order[j])) ++j;
-      int first = -1;
-      for (int k = i; k < j && first < 0; ++k)
-        if (used[order[k]]) first = order[k];
-      if (j - i > 1 && first >= 0)
-        for (int k = i; k < j; ++k)
-          if (order[k] != first) copy[order[k]] = first;
-      i = j;
-    }
-  }
-
-  // Duplicate vertices among those the triangles use: triangles that use
-  // separate copies of one point (STL-like triangle soups, meshes written per
-  // face) are not connected to each other, so the surface would look open.
-  {
-    std::vector<std::string> bad;
-    std::size_t count = 0;
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  auto less = [&](int a, int b) {
+    for (int k = 0; k < 3; ++k)
+      if (V(a, k) != V(b, k)) return V(a, k) < V(b, k);
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  auto same = [&](int a, int b) {
+    return V(a, 0) == V(b, 0) && V(a, 1) == V(b, 1) && V(a, 2) == V(b, 2);
+  };
+  for (int i = 0; i < n;) {
+    int j = i + 1;
+    while (j < n && same(order[i], order[j])) ++j;
     int first = -1;
-    for (int i = 0; i < n; ++i)
-      if (used[i] && copy[i] >= 0) {
-        if (first < 0) first = i;
-        if (bad.size() < 5) bad.push_back(std::to_string(copy[i]) + "=" + std::to_string(i));
-        ++count;
-      }
-    if (count)
-      throw Error("duplicate vertices: " + std::to_string(count) +
-                  " vertex(es) coincide with others (identical coordinates), e.g. vertices " +
-                  std::to_string(copy[first]) + " and " + std::to_string(first) + " at " +
-                  point(V, first) + " (pairs " + list(bad, count) +
-                  "): triangles use separate copies of one point, so they are not connected; "
-                  "merge coincident vertices");
-  }
-
-  // Unused vertices. Not dropped: per-vertex data (spangy's --vertex-out and
-  // --curvature) follow the input's vertex numbering, and a vertex without
-  // triangles has no area, so the mass matrix would be singular.
-  {
-    std::vector<std::string> bad;
-    std::size_t count = 0;
-    for (int i = 0; i < n; ++i)
-      if (!used[i]) {
-        if (bad.size() < 5)
-          bad.push_back(std::to_string(i) + (copy[i] >= 0
-                                                 ? " (a copy of vertex " + std::to_string(copy[i]) +
-                                                       " at " + point(V, i) + ")"
-                                                 : ""));
-        ++count;
-      }
-    if (count)
-      throw Error(std::to_string(count) + " vertex(es) used by no triangle: " + list(bad, count) +
-                  "; remove unreferenced vertices");
-  }
-
-  // Edges: (min, max, triangle), sorted.
-  std::vector<std::array<int, 3>> edges;
-  edges.reserve(static_cast<std::size_t>(nf) * 3);
-  for (Eigen::Index f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      int a = F(f, k), b = F(f, (k + 1) % 3);
-      edges.push_back({std::min(a, b), std::max(a, b), static_cast<int>(f)});
-    }
-  std::sort(edges.begin(), edges.end());
-  std::vector<std::string> boundary, nonmanifold;
-  std::size_t nboundary = 0, nnonmanifold = 0;
-  std::vector<int> rim;  // vertices of boundary edges
-  UnionFind faces(static_cast<int>(nf));
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1]) ++j;
-    const std::string name = std::to_string(edges[i][0]) + "-" + std::to_string(edges[i][1]);
-    if (j - i == 1) {
-      if (boundary.size() < 5) boundary.push_back(name);
-      ++nboundary;
-      rim.push_back(edges[i][0]);
-      rim.push_back(edges[i][1]);
-    } else if (j - i > 2) {
-      if (nonmanifold.size() < 5)
-        nonmanifold.push_back(name + " (" + std::to_string(j - i) + " triangles)");
-      ++nnonmanifold;
-    }
-    for (std::size_t k = i + 1; k < j; ++k) faces.unite(edges[i][2], edges[k][2]);
+    for (int k = i; k < j && first < 0; ++k)
+      if (used[order[k]]) first = order[k];
+    if (j - i > 1 && first >= 0)
+      for (int k = i; k < j; ++k)
+        if (order[k] != first) copy[order[k]] = first;
     i = j;
   }
+  return copy;
+}
+
+// Step 3: no duplicate vertices among those the triangles use: triangles
+// that use separate copies of one point (STL-like triangle soups, meshes
+// written per face) are not connected to each other, so the surface would
+// look open.
+void check_duplicate_vertices(const Points& V, const std::vector<char>& used,
+                              const std::vector<int>& copy) {
+  const int n = static_cast<int>(V.rows());
+  std::vector<std::string> bad;
+  std::size_t count = 0;
+  int first = -1;
+  for (int i = 0; i < n; ++i)
+    if (used[i] && copy[i] >= 0) {
+      if (first < 0) first = i;
+      if (bad.size() < 5) bad.push_back(std::to_string(copy[i]) + "=" + std::to_string(i));
+      ++count;
+    }
+  if (count)
+    throw Error("duplicate vertices: " + std::to_string(count) +
+                " vertex(es) coincide with others (identical coordinates), e.g. vertices " +
+                std::to_string(copy[first]) + " and " + std::to_string(first) + " at " +
+                point(V, first) + " (pairs " + list(bad, count) +
+                "): triangles use separate copies of one point, so they are not connected; "
+                "merge coincident vertices");
+}
+
+// Step 4: every vertex is used. Not dropped: per-vertex data (spangy's
+// --vertex-out and --curvature) follow the input's vertex numbering, and a
+// vertex without triangles has no area, so the mass matrix would be
+// singular.
+void check_unreferenced_vertices(const Points& V, const std::vector<char>& used,
+                                 const std::vector<int>& copy) {
+  const int n = static_cast<int>(V.rows());
+  std::vector<std::string> bad;
+  std::size_t count = 0;
+  for (int i = 0; i < n; ++i)
+    if (!used[i]) {
+      if (bad.size() < 5)
+        bad.push_back(std::to_string(i) + (copy[i] >= 0
+                                               ? " (a copy of vertex " + std::to_string(copy[i]) +
+                                                     " at " + point(V, i) + ")"
+                                               : ""));
+      ++count;
+    }
+  if (count)
+    throw Error(std::to_string(count) + " vertex(es) used by no triangle: " + list(bad, count) +
+                "; remove unreferenced vertices");
+}
+
+// Step 5: every edge in exactly two triangles (non-manifold edges reported
+// first, then boundary edges with any nearly coincident boundary vertices).
+void check_edges(const Points& V, const EdgeTopology& t) {
+  std::vector<std::string> boundary, nonmanifold;
+  std::vector<int> rim;  // vertices of boundary edges
+  for (Eigen::Index e = 0; e < t.num_edges(); ++e) {
+    const int m = t.incidence(e);
+    if (m == 2) continue;
+    const std::string name = std::to_string(t.edges(e, 0)) + "-" + std::to_string(t.edges(e, 1));
+    if (m == 1) {
+      if (boundary.size() < 5) boundary.push_back(name);
+      rim.push_back(t.edges(e, 0));
+      rim.push_back(t.edges(e, 1));
+    } else if (nonmanifold.size() < 5) {
+      nonmanifold.push_back(name + " (" + std::to_string(m) + " triangles)");
+    }
+  }
+  const auto nnonmanifold = static_cast<std::size_t>(t.nonmanifold);
+  const auto nboundary = static_cast<std::size_t>(t.boundary);
   if (nnonmanifold)
     throw Error("surface is not a 2-manifold: " + std::to_string(nnonmanifold) +
                 " edge(s) shared by more than two triangles: " + list(nonmanifold, nnonmanifold));
@@ -220,63 +197,52 @@ void surface_check(const Points& V, const Tris& F) {
     throw Error("surface is not closed: " + std::to_string(nboundary) +
                 " boundary edge(s) (used by one triangle): " + list(boundary, nboundary) +
                 near_copies(V, rim));
+}
 
-  // Components (through shared edges).
-  {
-    std::vector<int> roots;
-    for (Eigen::Index f = 0; f < nf; ++f)
-      if (faces.find(static_cast<int>(f)) == f) roots.push_back(static_cast<int>(f));
-    if (roots.size() > 1) {
-      std::vector<std::size_t> size(roots.size(), 0);
-      for (Eigen::Index f = 0; f < nf; ++f) {
-        int r = faces.find(static_cast<int>(f));
-        size[std::lower_bound(roots.begin(), roots.end(), r) - roots.begin()]++;
-      }
-      std::vector<std::string> sizes;
-      for (std::size_t i = 0; i < size.size() && i < 5; ++i)
-        sizes.push_back(std::to_string(size[i]));
-      throw Error("surface is not connected: " + std::to_string(roots.size()) +
-                  " connected components (triangles per component: " + list(sizes, size.size()) +
-                  ")");
-    }
-  }
+// Step 6: one edge-connected component (components listed in the order of
+// their lowest triangle).
+void check_components(const EdgeTopology& t) {
+  if (t.num_components() <= 1) return;
+  std::vector<std::string> sizes;
+  for (std::size_t i = 0; i < t.component_size.size() && i < 5; ++i)
+    sizes.push_back(std::to_string(t.component_size[i]));
+  throw Error("surface is not connected: " + std::to_string(t.num_components()) +
+              " connected components (triangles per component: " +
+              list(sizes, t.component_size.size()) + ")");
+}
 
-  // Non-manifold vertices: the triangles around a vertex must form one fan
-  // (connected through edges incident to that vertex).
-  {
-    std::vector<std::vector<int>> around(static_cast<std::size_t>(n));
-    for (Eigen::Index f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) around[F(f, k)].push_back(static_cast<int>(f));
-    std::vector<std::string> bad;
-    std::size_t count = 0;
-    for (int v = 0; v < n; ++v) {
-      const auto& tris = around[v];
-      const int m = static_cast<int>(tris.size());
-      // Each triangle at v has two other vertices; link triangles sharing one.
-      std::vector<std::array<int, 2>> other(static_cast<std::size_t>(m));
-      for (int t = 0; t < m; ++t) {
-        int c = 0;
-        for (int k = 0; k < 3; ++k)
-          if (F(tris[t], k) != v) other[t][c++] = F(tris[t], k);
-      }
-      UnionFind fan(m);
-      for (int a = 0; a < m; ++a)
-        for (int b = a + 1; b < m; ++b)
-          for (int x : other[a])
-            if (x == other[b][0] || x == other[b][1]) fan.unite(a, b);
-      bool one = true;
-      for (int a = 1; a < m; ++a)
-        if (fan.find(a) != 0) one = false;
-      if (!one) {
-        if (bad.size() < 5) bad.push_back(std::to_string(v));
-        ++count;
-      }
+// Step 7: the triangles around each vertex form one fan (connected through
+// edges incident to that vertex).
+void check_vertex_fans(const Tris& F, const EdgeTopology& t) {
+  const std::vector<int> fans = vertex_fans(F, t);
+  std::vector<std::string> bad;
+  std::size_t count = 0;
+  for (std::size_t v = 0; v < fans.size(); ++v)
+    if (fans[v] > 1) {
+      if (bad.size() < 5) bad.push_back(std::to_string(v));
+      ++count;
     }
-    if (count)
-      throw Error(
-          "surface is not a 2-manifold: " + std::to_string(count) +
-          " non-manifold vertex(es) (triangle fans touching at one vertex): " + list(bad, count));
-  }
+  if (count)
+    throw Error(
+        "surface is not a 2-manifold: " + std::to_string(count) +
+        " non-manifold vertex(es) (triangle fans touching at one vertex): " + list(bad, count));
+}
+
+}  // namespace
+
+void surface_check(const Points& V, const Tris& F) {
+  check_indices(V, F);
+  check_degenerate_triangles(V, F);
+  std::vector<char> used(static_cast<std::size_t>(V.rows()), 0);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) used[F(f, k)] = 1;
+  const std::vector<int> copy = coincident_copies(V, used);
+  check_duplicate_vertices(V, used, copy);
+  check_unreferenced_vertices(V, used, copy);
+  const EdgeTopology t = edge_topology(F);
+  check_edges(V, t);
+  check_components(t);
+  check_vertex_fans(F, t);
 }
 
 }  // namespace foldkit

@@ -1,5 +1,17 @@
 // Checks that a triangle surface is a closed, connected 2-manifold without
-// degenerate parts, which the spectral analysis (spangy) requires.
+// degenerate parts, which the spectral analysis (spangy) requires: the
+// Laplace-Beltrami spectrum of an open surface depends on the boundary
+// condition (the FEM matrices silently impose Neumann), a non-manifold edge
+// or vertex has no well-defined tangent plane or cotangent weights, each
+// further component adds a zero eigenvalue so lambda_1 and the band
+// definition (band k from lambda_1 4^(k-1)) break, and a zero-area triangle
+// or unused vertex makes the mass matrix singular. Orientation is not
+// checked here: the mean curvature needs it, and read_mesh has already
+// made every component consistent and outward (mesh/orientation.hpp). Steps, in order, each
+// throwing at its first failure: indices, degenerate triangles, duplicate
+// vertices, unused vertices, edges, components, vertex fans; edges,
+// components and fans come from mesh/edge_topology.hpp. docs/design.md
+// section 5.3.
 #pragma once
 #include "mesh/mesh.hpp"
 
