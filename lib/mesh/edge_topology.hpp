@@ -12,10 +12,12 @@
 // edge is oriented when its two triangles traverse it in opposite
 // directions (as on a consistently oriented surface).
 //
-// Cost: O(#F + #V) time and memory (two counting-sort passes over the 3 #F
-// half-edges, keyed by vertex index; no comparison sort), no hashing, so the
-// result is fully deterministic. Indices are int: up to ~700 million
-// triangles.
+// Cost: one counting sort of the 3 #F half-edges by their lower vertex, then
+// a sort by the upper vertex within each vertex's bucket (insertion sort for
+// the usual handful of entries, O(d log d) at a vertex of degree d): O(#F +
+// #V) time and memory on meshes of bounded degree. No hashing and no
+// comparison sort of the whole list, so it is fast and the result is fully
+// deterministic. Indices are int: up to ~350 million triangles.
 #pragma once
 #include <Eigen/Core>
 #include <vector>

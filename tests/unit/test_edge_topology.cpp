@@ -207,3 +207,32 @@ TEST(EdgeTopology, EmptyAndNegativeIndex) {
   EXPECT_EQ(t.num_vertices, 0);
   EXPECT_THROW(edge_topology(tris({{0, 1, 2}, {0, -1, 2}})), Error);
 }
+
+TEST(EdgeTopology, WheelOfTwentyTrianglesSortsALargeBucket) {
+  // Triangle j = (0, j+1, j%20 + 2 wrapped to 1..20), rows in reverse order
+  // (row r holds triangle 19 - r): vertex 0's bucket has 40 half-edges, more
+  // than the insertion-sort limit.
+  std::vector<std::array<int, 3>> w;
+  for (int j = 19; j >= 0; --j) w.push_back({0, j + 1, (j + 1) % 20 + 1});
+  const Tris F = tris(w);
+  const EdgeTopology t = edge_topology(F);
+  EXPECT_EQ(t.num_edges(), 40);  // 20 spokes 0-v, 20 rim edges
+  for (int v = 1; v <= 20; ++v) {
+    EXPECT_EQ(t.edges(v - 1, 0), 0);
+    EXPECT_EQ(t.edges(v - 1, 1), v);
+  }
+  // Spoke 0-1: triangles 0 (row 19) and 19 (row 0).
+  EXPECT_EQ(faces_of(t, 0), (std::vector<int>{0, 19}));
+  // Spoke 0-5: triangle 4 = (0,5,6) in row 15 runs 0 -> 5, triangle 3 =
+  // (0,4,5) in row 16 runs 5 -> 0.
+  EXPECT_EQ(faces_of(t, 4), (std::vector<int>{15, 16}));
+  EXPECT_EQ(t.forward[t.offset[4]], 1);
+  EXPECT_EQ(t.forward[t.offset[4] + 1], 0);
+  EXPECT_EQ(t.edges(20, 0), 1);  // rim, after the spokes
+  EXPECT_EQ(t.edges(20, 1), 2);
+  EXPECT_EQ(t.boundary, 20);
+  EXPECT_EQ(t.manifold, 20);
+  EXPECT_EQ(t.misoriented, 0);
+  EXPECT_EQ(t.num_components(), 1);
+  EXPECT_EQ(vertex_fans(F, t), std::vector<int>(21, 1));
+}
