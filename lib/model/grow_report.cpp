@@ -1,0 +1,34 @@
+#include "model/grow_report.hpp"
+
+namespace foldkit {
+
+double ns_per_tet_step(double wall_s, long long steps, Eigen::Index tets) {
+  const double tet_steps = static_cast<double>(steps) * static_cast<double>(tets);
+  return tet_steps > 0 ? 1e9 * wall_s / tet_steps : 0.0;
+}
+
+nlohmann::ordered_json grow_report(const GrowSegment& g) {
+  nlohmann::ordered_json j;
+  const long long steps = g.step_to - g.step_from;
+  j["input"] = g.input;
+  j["output"] = g.output;
+  j["GA_from"] = g.ga_from;
+  j["GA_to"] = g.ga_to;
+  j["step_from"] = g.step_from;
+  j["step_to"] = g.step_to;
+  j["steps"] = steps;
+  j["dt"] = g.dt;
+  j["mesh_spacing"] = g.mesh_spacing;
+  j["tets"] = g.tets;
+  j["nodes"] = g.nodes;
+  j["wall_s"] = g.wall_s;
+  j["ns_per_tet_step"] = ns_per_tet_step(g.wall_s, steps, g.tets);
+  j["inverted_tets"] = g.inverted_tets;
+  j["min_altitude_over_a"] = g.stability.min_altitude_over_a;
+  j["min_nodal_length_over_a"] = g.stability.min_nodal_length_over_a;
+  j["dt_scale_estimate"] = g.stability.estimate;
+  j["dt_scale_bound"] = g.stability.bound;
+  return j;
+}
+
+}  // namespace foldkit

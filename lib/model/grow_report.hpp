@@ -1,0 +1,34 @@
+// grow --report: the JSON summary of one integration segment
+// (docs/design.md section 4).
+#pragma once
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "model/stability_check.hpp"
+
+namespace foldkit {
+
+struct GrowSegment {
+  std::string input, output;             // state file names
+  double ga_from = 0, ga_to = 0;         // gestational age, weeks
+  long long step_from = 0, step_to = 0;  // global step numbers (t_n = n dt)
+  double dt = 0;                         // time step, model units
+  double mesh_spacing = 0;               // a, model units
+  Eigen::Index tets = 0, nodes = 0;
+  double wall_s = 0;          // wall time of the time loop, s
+  long inverted_tets = 0;     // in the output state
+  StabilityReport stability;  // its numbers (not its messages) are reported
+};
+
+// Keys in this order: input, output, GA_from, GA_to, step_from, step_to,
+// steps (step_to - step_from), dt, mesh_spacing, tets, nodes, wall_s,
+// ns_per_tet_step (1e9 wall_s / (steps tets), 0 for no steps),
+// inverted_tets, min_altitude_over_a, min_nodal_length_over_a,
+// dt_scale_estimate, dt_scale_bound.
+nlohmann::ordered_json grow_report(const GrowSegment& g);
+
+// 1e9 wall_s / (steps tets), 0 when there is no tet-step (grow's summary line too).
+double ns_per_tet_step(double wall_s, long long steps, Eigen::Index tets);
+
+}  // namespace foldkit

@@ -1,0 +1,39 @@
+// grow_report: the --report JSON of a segment from hand-set numbers.
+#include <gtest/gtest.h>
+
+#include "model/grow_report.hpp"
+
+using namespace foldkit;
+
+TEST(GrowReport, KeysValuesAndOrder) {
+  GrowSegment g;
+  g.input = "a.vtu";
+  g.output = "b.vtu";
+  g.ga_from = 22;
+  g.ga_to = 23;
+  g.step_from = 10;
+  g.step_to = 110;  // 100 steps
+  g.dt = 0.5;
+  g.mesh_spacing = 0.25;
+  g.tets = 50;
+  g.nodes = 20;
+  g.wall_s = 2;
+  g.inverted_tets = 3;
+  g.stability.min_altitude_over_a = 0.4;
+  g.stability.min_nodal_length_over_a = 0.2;
+  g.stability.estimate = 1.5;
+  g.stability.bound = 4;
+  const nlohmann::ordered_json j = grow_report(g);
+  EXPECT_EQ(j.dump(),
+            "{\"input\":\"a.vtu\",\"output\":\"b.vtu\",\"GA_from\":22.0,\"GA_to\":23.0,"
+            "\"step_from\":10,\"step_to\":110,\"steps\":100,\"dt\":0.5,\"mesh_spacing\":0.25,"
+            "\"tets\":50,\"nodes\":20,\"wall_s\":2.0,\"ns_per_tet_step\":400000.0,"
+            "\"inverted_tets\":3,\"min_altitude_over_a\":0.4,\"min_nodal_length_over_a\":0.2,"
+            "\"dt_scale_estimate\":1.5,\"dt_scale_bound\":4.0}");
+}
+
+TEST(GrowReport, NoStepsGiveZeroNsPerTetStep) {
+  EXPECT_EQ(ns_per_tet_step(1.0, 0, 50), 0.0);
+  EXPECT_EQ(ns_per_tet_step(3.0, 10, 0), 0.0);
+  EXPECT_EQ(ns_per_tet_step(3.0, 10, 100), 3e6);
+}
