@@ -96,4 +96,19 @@ void read_eigenpairs(const std::string& path, Eigen::Index vertices, std::uint64
     throw Error("reading " + path + ": eigenpairs contain non-finite values");
 }
 
+namespace {
+constexpr std::uintmax_t kHeaderBytes = 32, kChecksumBytes = 8;
+}  // namespace
+
+std::uintmax_t eigenpairs_file_bytes(Eigen::Index vertices, Eigen::Index eigenpairs) {
+  return kHeaderBytes + kChecksumBytes +
+         8 * static_cast<std::uintmax_t>(eigenpairs) * (static_cast<std::uintmax_t>(vertices) + 1);
+}
+
+Eigen::Index eigenpairs_in_file(std::uintmax_t bytes, Eigen::Index vertices) {
+  if (bytes <= kHeaderBytes + kChecksumBytes) return -1;
+  return static_cast<Eigen::Index>((bytes - kHeaderBytes - kChecksumBytes) /
+                                   (8 * (static_cast<std::uintmax_t>(vertices) + 1)));
+}
+
 }  // namespace foldkit

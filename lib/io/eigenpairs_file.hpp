@@ -28,4 +28,15 @@ void write_eigenpairs(const std::string& path, const Eigen::VectorXd& values,
 void read_eigenpairs(const std::string& path, Eigen::Index vertices, std::uint64_t mesh_sum,
                      Eigen::VectorXd& values, Eigen::MatrixXd& vectors);
 
+// Size in bytes of the file of N eigenpairs on #V vertices: the 32-byte
+// header, N eigenvalues, #V N eigenvector entries (8 bytes each) and the
+// 8-byte checksum, 40 + 8 N (#V + 1).
+std::uintmax_t eigenpairs_file_bytes(Eigen::Index vertices, Eigen::Index eigenpairs);
+
+// The eigenpair count N of a file of `bytes` bytes on #V vertices (the
+// inverse of eigenpairs_file_bytes, rounded down), or -1 when bytes is at
+// most the 40 bytes of header and checksum. From the size alone: the memory
+// estimate before reading; read_eigenpairs checks the file itself.
+Eigen::Index eigenpairs_in_file(std::uintmax_t bytes, Eigen::Index vertices);
+
 }  // namespace foldkit
