@@ -5,10 +5,6 @@
 #include "spectral/eigen_solve.hpp"
 #include "spectral/arpack_blas.hpp"
 
-#include <sys/mman.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -25,9 +21,8 @@
 #include <sstream>
 #include <vector>
 
-#include <iostream>
-
 #include "core/error.hpp"
+#include "spectral/process_pool.hpp"
 #include "spectral/sparse_ldlt.hpp"
 
 extern "C" {
@@ -271,14 +266,16 @@ struct RunSpec {
   throw Error(m.str());
 }
 
-// Runs every Lanczos run, `workers` at a time in forked processes (ARPACK is
-// not reentrant). Results do not depend on `workers`.
+// Runs every Lanczos run, `workers` at a time in forked processes
+// (spectral/process_pool.hpp; ARPACK is not reentrant). Results do not
+// depend on `workers`.
 void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& B, int maxit, double tol,
                   int workers, const EigenSolveOptions& opt, long& applies_done,
                   double applies_total) {
   const int n = static_cast<int>(B.rows());
   const int nr = static_cast<int>(runs.size());
-  // Shared block: statuses, a run dispenser, then values and vectors per run.
+  // Shared block: statuses, then values and vectors per run, each 64-byte
+  // aligned (the BLAS kernels then sum in the same order in every process).
   auto round64 = [](std::size_t b) { return (b + 63) / 64 * 64; };
   std::size_t bytes = round64(sizeof(RunStatus) * nr + 64);
   std::vector<std::size_t> offset(nr);
@@ -286,109 +283,45 @@ void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& B, int maxit,
     offset[k] = bytes;
     bytes += round64(sizeof(double) * static_cast<std::size_t>(runs[k].nev) * (std::size_t(n) + 1));
   }
-  const bool fork_workers = workers > 1 && nr > 1;
-  void* mem = nullptr;
-  std::unique_ptr<AlignedBuffer> local;
-  if (fork_workers) {
-    mem = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-    if (mem == MAP_FAILED)
-      throw Error("eigen-solve: cannot map " + std::to_string(bytes) + " bytes");
-  } else {
-    local = std::make_unique<AlignedBuffer>(bytes / sizeof(double) + 1);
-    mem = local->p;
-  }
-  char* base = static_cast<char*>(mem);
+  const bool forked = pool_forks(workers, nr);
+  SharedMemory mem(bytes, forked, "eigen-solve");
+  char* base = mem.data();
   auto* status = reinterpret_cast<RunStatus*>(base);
   for (int k = 0; k < nr; ++k) new (&status[k]) RunStatus();
-  auto* next = new (base + sizeof(RunStatus) * nr) std::atomic<int>(0);
   auto values_of = [&](int k) { return reinterpret_cast<double*>(base + offset[k]); };
   auto vectors_of = [&](int k) { return values_of(k) + runs[k].nev; };
-  auto work = [&]() {
-    for (;;) {
-      int k = next->fetch_add(1);
-      if (k >= nr) break;
-      try {
-        lanczos_run(*runs[k].factor, B, runs[k].nev, runs[k].ncv, maxit, tol, values_of(k),
-                    vectors_of(k), status[k]);
-      } catch (...) {
-        status[k].stage = 4;
-      }
-      status[k].done = 1;
-    }
-  };
   auto applies_now = [&]() {
     long a = 0;
     for (int k = 0; k < nr; ++k) a += status[k].applies.load(std::memory_order_relaxed);
     return a;
   };
-  auto report = [&](const std::string& what) {
+  auto progress = [&](int done) {
     if (!opt.progress) return;
-    long a = applies_done + applies_now();
-    opt.progress(std::min(double(a), 0.99 * applies_total), applies_total, what);
+    const long a = applies_done + applies_now();
+    opt.progress(std::min(double(a), 0.99 * applies_total), applies_total,
+                 forked ? "Lanczos runs done " + std::to_string(done) + "/" + std::to_string(nr)
+                        : "Lanczos run " + std::to_string(done) + "/" + std::to_string(nr));
   };
-  if (!fork_workers) {
-    // In-process, one run after another, with progress between runs.
-    for (int k = 0; k < nr; ++k) {
-      next->store(k);
-      lanczos_run(*runs[k].factor, B, runs[k].nev, runs[k].ncv, maxit, tol, values_of(k),
-                  vectors_of(k), status[k]);
-      status[k].done = 1;
-      report("Lanczos run " + std::to_string(k + 1) + "/" + std::to_string(nr));
-    }
-  } else {
-    std::vector<pid_t> pids;
-    const int nw = std::min(workers, nr);
-    std::cout.flush();
-    std::fflush(nullptr);
-    for (int w = 0; w < nw; ++w) {
-      pid_t pid = ::fork();
-      if (pid < 0) break;
-      if (pid == 0) {
-        work();
-        ::_exit(0);
-      }
-      pids.push_back(pid);
-    }
-    if (pids.empty()) {
-      ::munmap(mem, bytes);
-      throw Error("eigen-solve: cannot start worker processes");
-    }
-    bool crashed = false;
-    std::size_t alive = pids.size();
-    while (alive > 0) {
-      for (auto& pid : pids) {
-        if (pid <= 0) continue;
-        int wst = 0;
-        pid_t r = ::waitpid(pid, &wst, WNOHANG);
-        if (r == pid) {
-          if (!WIFEXITED(wst) || WEXITSTATUS(wst) != 0) crashed = true;
-          pid = 0;
-          --alive;
-        }
-      }
-      if (alive == 0) break;
-      int done = 0;
-      for (int k = 0; k < nr; ++k) done += status[k].done;
-      report("Lanczos runs done " + std::to_string(done) + "/" + std::to_string(nr));
-      ::usleep(20000);
-    }
-    if (crashed) {
-      ::munmap(mem, bytes);
-      throw Error("eigen-solve: a worker process died (out of memory?)");
-    }
-  }
+  const std::vector<TaskResult> result = run_tasks(
+      nr, workers,
+      [&](int k) {
+        lanczos_run(*runs[k].factor, B, runs[k].nev, runs[k].ncv, maxit, tol, values_of(k),
+                    vectors_of(k), status[k]);
+      },
+      progress, "eigen-solve");
   applies_done += applies_now();
   // Copy out, then check.
   for (int k = 0; k < nr; ++k) {
     RunSpec& r = runs[k];
     r.values.assign(values_of(k), values_of(k) + r.nev);
     r.vectors = Eigen::Map<Eigen::MatrixXd>(vectors_of(k), n, r.nev);
+    if (result[k].threw) status[k].stage = 4;
+    status[k].done = result[k].done;
   }
   for (int k = 0; k < nr; ++k)
     runs[k].outcome = {status[k].info,       status[k].stage,   status[k].iterations,
                        status[k].nconv,      status[k].done,    status[k].solve_cpu,
                        status[k].arpack_cpu, status[k].ritz_cpu};
-  if (fork_workers) ::munmap(mem, bytes);
   for (int k = 0; k < nr; ++k)
     if (runs[k].outcome.stage != 0 || !runs[k].outcome.done) throw_run_failure(runs[k], maxit);
 }
