@@ -41,6 +41,7 @@ Contact::Contact(const Tris& surface_faces, Eigen::Index num_points, double a, d
       hemispheres_(hemispheres),
       axis_(midplane_axis),
       offset_(midplane_offset) {
+  if (X_reference.rows() == num_points) reference_ = X_reference;
   if (!(stiffness_factor > 0.0) || !std::isfinite(stiffness_factor))
     throw Error("contact: stiffness factor kc/K = " + std::to_string(stiffness_factor) +
                 " is not positive");
@@ -139,41 +140,111 @@ void Contact::rebuild(const Points& anchor) {
       pair_node_.push_back(surface_nodes_[i]);
       pair_tri_.push_back(t);
     }
+  // Rest gap and rest side of every pair, from the reference positions (the
+  // stress-free state): a function of the pair alone, so a rebuild at a
+  // stored anchor reproduces them and no state is needed beyond X.
+  rest_gap_.assign(pair_node_.size(), hc_);
+  rest_side_.assign(pair_node_.size(), 0);
+  if (reference_.rows() == num_points_) {
+    const std::ptrdiff_t np = static_cast<std::ptrdiff_t>(pair_node_.size());
+#pragma omp parallel for schedule(static) if (np > kMinParallel)
+    for (std::ptrdiff_t q = 0; q < np; ++q) {
+      const std::size_t k = static_cast<std::size_t>(q);
+      const int t = pair_tri_[k];
+      const Eigen::Vector3d p = row3(reference_, pair_node_[k]), a = row3(reference_, faces_(t, 0)),
+                            b = row3(reference_, faces_(t, 1)), c = row3(reference_, faces_(t, 2));
+      const ClosestPoint cp = point_triangle_distance(p, a, b, c);
+      if (cp.distance < hc_) {
+        rest_gap_[k] = cp.distance;  // touching at rest: resist only further approach
+      } else {
+        const double s = (p - a).dot((b - a).cross(c - a));
+        rest_side_[k] = s > 0.0 ? 1 : (s < 0.0 ? -1 : 0);
+      }
+    }
+  }
   anchor_ = anchor;
 }
 
 void Contact::add_forces(const Points& x, Points& f) const {
+  add_forces(x, f, nullptr, 0.0);
+}
+
+void Contact::add_forces(const Points& x, Points& f, const std::vector<double>& mass,
+                         double reference_mass) const {
+  if (mass.size() != static_cast<std::size_t>(num_points_))
+    throw Error("contact: " + std::to_string(mass.size()) + " node masses, expected " +
+                std::to_string(num_points_));
+  if (!(reference_mass > 0.0) || !std::isfinite(reference_mass))
+    throw Error("contact: reference mass is not positive");
+  for (int n : surface_nodes_)
+    if (!(mass[static_cast<std::size_t>(n)] > 0.0))
+      throw Error("contact: surface node " + std::to_string(n) + " has no positive mass");
+  add_forces(x, f, mass.data(), reference_mass);
+}
+
+Contact::PairLaw Contact::pair_law(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                   const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                   double rest_gap, int rest_side) const {
+  PairLaw r{};
+  r.cp = point_triangle_distance(p, a, b, c);
+  if (!(r.cp.distance < hc_)) return r;
+  const Eigen::Vector3d nrm = (b - a).cross(c - a);
+  const double len = nrm.norm();
+  // Crossed: the closest point is inside the face and the node is on the other
+  // side of the triangle's plane than at rest. Push it back to its rest side
+  // along the normal (Tallinen), with the depth counted as negative gap, so the
+  // force grows on through the crossing instead of reversing.
+  if (rest_side != 0 && len > 0.0 && r.cp.u > 0.0 && r.cp.v > 0.0 && r.cp.w > 0.0) {
+    const double s = (p - r.cp.point).dot(nrm);
+    if ((rest_side > 0 && s < 0.0) || (rest_side < 0 && s > 0.0)) {
+      r.dir = (static_cast<double>(rest_side) / len) * nrm;
+      r.depth = rest_gap + r.cp.distance;
+      r.active = true;
+      return r;
+    }
+  }
+  if (!(r.cp.distance < rest_gap)) return r;
+  if (r.cp.distance > 1e-6 * hc_) {
+    r.dir = (p - r.cp.point) / r.cp.distance;
+  } else {
+    // Node on the triangle: push it out along the normal, to its rest side.
+    if (!(len > 0.0)) return r;
+    r.dir = (rest_side < 0 ? -1.0 / len : 1.0 / len) * nrm;
+  }
+  r.depth = rest_gap - r.cp.distance;
+  r.active = true;
+  return r;
+}
+
+void Contact::add_forces(const Points& x, Points& f, const double* mass,
+                         double reference_mass) const {
   check_rows(x, "positions");
   check_rows(f, "forces");
   const std::ptrdiff_t np = static_cast<std::ptrdiff_t>(pair_node_.size());
   std::vector<PairForce> pf(pair_node_.size());
-  const double hc = hc_, scale = kc_ * a_ * a_ / hc_;
-  // Below this distance the separation direction is numerically meaningless.
-  const double tiny = 1e-6 * hc_;
+  const double scale = kc_ * a_ * a_ / hc_;
 #pragma omp parallel for schedule(static) if (np > kMinParallel)
   for (std::ptrdiff_t q = 0; q < np; ++q) {
-    PairForce& r = pf[static_cast<std::size_t>(q)];
+    const std::size_t k = static_cast<std::size_t>(q);
+    PairForce& r = pf[k];
     r.active = false;
-    const int t = pair_tri_[static_cast<std::size_t>(q)];
-    const Eigen::Vector3d p = row3(x, pair_node_[static_cast<std::size_t>(q)]);
-    const Eigen::Vector3d a = row3(x, faces_(t, 0)), b = row3(x, faces_(t, 1)),
-                          c = row3(x, faces_(t, 2));
-    const ClosestPoint cp = point_triangle_distance(p, a, b, c);
-    if (!(cp.distance < hc)) continue;
-    Eigen::Vector3d dir;
-    if (cp.distance > tiny) {
-      dir = (p - cp.point) / cp.distance;
-    } else {
-      // Node on the triangle: push it out along the outward normal.
-      dir = (b - a).cross(c - a);
-      const double len = dir.norm();
-      if (!(len > 0.0)) continue;
-      dir /= len;
+    const int t = pair_tri_[k], n = pair_node_[k];
+    const PairLaw law = pair_law(row3(x, n), row3(x, faces_(t, 0)), row3(x, faces_(t, 1)),
+                                 row3(x, faces_(t, 2)), rest_gap_[k], rest_side_[k]);
+    if (!law.active) continue;
+    double stiffness = scale;
+    if (mass) {
+      // Reduced mass of the node against the closest point of the triangle
+      // (force f on the node, -u f, -v f, -w f on the vertices).
+      const double inv_m = 1.0 / mass[n] + law.cp.u * law.cp.u / mass[faces_(t, 0)] +
+                           law.cp.v * law.cp.v / mass[faces_(t, 1)] +
+                           law.cp.w * law.cp.w / mass[faces_(t, 2)];
+      stiffness = scale * std::min(1.0, 1.0 / (inv_m * reference_mass));
     }
-    r.f = scale * (hc - cp.distance) * dir;
-    r.u = cp.u;
-    r.v = cp.v;
-    r.w = cp.w;
+    r.f = stiffness * law.depth * law.dir;
+    r.u = law.cp.u;
+    r.v = law.cp.v;
+    r.w = law.cp.w;
     r.active = true;
   }
   // Fixed sequential order: the sums do not depend on the thread count.
@@ -208,6 +279,19 @@ std::size_t Contact::active_pairs(const Points& x) const {
     const ClosestPoint cp = point_triangle_distance(row3(x, pair_node_[q]), row3(x, faces_(t, 0)),
                                                     row3(x, faces_(t, 1)), row3(x, faces_(t, 2)));
     if (cp.distance < hc_) ++n;
+  }
+  return n;
+}
+
+std::size_t Contact::loaded_pairs(const Points& x) const {
+  check_rows(x, "positions");
+  std::size_t n = 0;
+  for (std::size_t q = 0; q < pair_node_.size(); ++q) {
+    const int t = pair_tri_[q];
+    if (pair_law(row3(x, pair_node_[q]), row3(x, faces_(t, 0)), row3(x, faces_(t, 1)),
+                 row3(x, faces_(t, 2)), rest_gap_[q], rest_side_[q])
+            .active)
+      ++n;
   }
   return n;
 }

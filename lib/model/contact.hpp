@@ -1,12 +1,28 @@
 // Penalty self-contact between surface nodes and surface triangles, and
-// Tallinen's midplane constraint for whole brains (docs/design.md section 4).
+// Tallinen's midplane constraint for whole brains (docs/design.md section 4.7).
 //
 // Contact: every surface node is repelled by every surface triangle that does
-// not contain it and is closer than hc = 0.2 a, with force
-// kc a^2 (hc - d) / hc, kc = 10 K, along the separation (from the closest
-// point of the triangle toward the node). The opposite force goes to the
-// triangle's vertices with the barycentric weights of the closest point, so
-// linear and angular momentum are conserved.
+// not contain it and is closer than its pair's contact distance g, with force
+// kc a^2 (g - d) / hc, kc = 10 K, hc = 0.2 a, along the separation (from the
+// closest point of the triangle toward the node). The opposite force goes to
+// the triangle's vertices with the barycentric weights of the closest point,
+// so linear and angular momentum are conserved.
+//
+// Rest gaps and sides (given reference positions X): a pair already closer
+// than hc in X has g = its distance in X, so the stress-free start exerts no
+// force and the gap only resists further approach; other pairs have g = hc
+// and remember the side of the triangle's plane the node was on in X. Such a
+// node found on the other side, over the triangle's face, has crossed it: it
+// is pushed back to its rest side along the triangle normal with
+// kc a^2 (g + d) / hc (Tallinen pushes crossed nodes out along the normal;
+// the separation would drive them on through). Both are functions of X and
+// the pair only, so a rebuild at a stored anchor reproduces them.
+//
+// Light nodes: with node masses, a pair's stiffness kc a^2 / hc is scaled by
+// min(1, m / m_ref), m the reduced mass of the node and the triangle's closest
+// point, m_ref = kContactReferenceVolume rho a^3. A node of 0.002 rho a^3 (as
+// on real brain meshes, whose surface is finer than a in places) would
+// otherwise oscillate at omega dt = 13 and explode in one step.
 //
 // Proximity lists (Verlet skin): rebuild(anchor) lists every node-triangle
 // pair closer than hs = 0.6 a at the anchor. While no surface node has moved
@@ -37,15 +53,22 @@
 // Determinism and restart: lists are sorted by node then triangle; forces are
 // computed per pair (in parallel) and summed in pair order, so add_forces
 // gives the same bytes for any thread count. add_forces depends only on the
-// anchor of the last rebuild and on x, so rebuild(stored anchor) after a
-// restart reproduces the run exactly.
+// anchor of the last rebuild, the reference X, the masses and x, so
+// rebuild(stored anchor) after a restart reproduces the run exactly.
 #pragma once
 #include <cstddef>
 #include <vector>
 
 #include "mesh/mesh.hpp"
+#include "mesh/point_triangle_distance.hpp"
 
 namespace foldkit {
+
+// Reference mass of a contact pair, in units of rho a^3 (docs/design.md
+// section 4.7): a pair whose reduced mass m is below it gets the penalty
+// scaled by m / m_ref, so its one-step response k dt^2 / m never exceeds the
+// reference pair's, 0.125 (kc / 10 K) dt_scale^2 / 0.5 = 0.25 at the defaults.
+constexpr double kContactReferenceVolume = 0.5;
 
 class Contact {
  public:
@@ -54,8 +77,9 @@ class Contact {
   // a: mesh spacing, model units (> 0); bulk: K, model units (> 0);
   // hemispheres: 1 (no midplane constraint) or 2;
   // midplane_axis 0..2 and midplane_offset (model units): the plane x[axis] = offset;
-  // X_reference: num_points x 3 reference positions, model units (may have
-  //   0 rows when hemispheres = 1).
+  // X_reference: num_points x 3 reference positions, model units, for the
+  //   rest gaps and sides; with any other row count (allowed only when
+  //   hemispheres = 1) every pair has g = hc and no rest side.
   // stiffness_factor: kc / K (docs/design.md section 4: 10).
   // Throws Error naming the problem for out-of-range indices or parameters.
   Contact(const Tris& surface_faces, Eigen::Index num_points, double a, double bulk,
@@ -74,10 +98,25 @@ class Contact {
   // Deterministic for any thread count. Throws Error if x or f has the wrong
   // number of rows.
   void add_forces(const Points& x, Points& f) const;
+  // The same with every pair's stiffness scaled by min(1, m_pair / reference_mass),
+  // m_pair the reduced mass 1 / (1/m_node + u^2/m_a + v^2/m_b + w^2/m_c) of
+  // the node and the triangle's closest point (barycentric u, v, w), so light
+  // nodes get no larger a one-step response than a pair of reference_mass.
+  // mass: #V node masses (rho Vn0, positive on surface nodes); reference_mass > 0.
+  void add_forces(const Points& x, Points& f, const std::vector<double>& mass,
+                  double reference_mass) const;
   // Node-triangle pairs in the proximity lists.
   std::size_t pairs() const { return pair_node_.size(); }
-  // Pairs currently closer than hc.
+  // Pairs currently closer than hc (whether loaded or not).
   std::size_t active_pairs(const Points& x) const;
+  // Pairs currently exerting a force: closer than their rest gap, or crossed.
+  std::size_t loaded_pairs(const Points& x) const;
+  // Per pair (same order as pair_nodes()): contact distance of the pair, hc or
+  // the smaller distance at the reference positions; and the side of the
+  // triangle's plane the node was on at rest (+1 outer, -1 inner, 0 none:
+  // no reference, or closer than hc at rest).
+  const std::vector<double>& rest_gaps() const { return rest_gap_; }
+  const std::vector<signed char>& rest_sides() const { return rest_side_; }
 
   // Pair p is (pair_nodes()[p], pair_triangles()[p]), sorted by node, then
   // triangle; triangle ids are rows of surface_faces.
@@ -94,6 +133,15 @@ class Contact {
   double rebuild_distance() const { return 0.5 * (hs_ - hc_); }
 
  private:
+  struct PairLaw {
+    ClosestPoint cp;
+    Eigen::Vector3d dir;  // unit direction of the force on the node
+    double depth;         // penetration: force = stiffness * depth * dir
+    bool active;
+  };
+  PairLaw pair_law(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                   const Eigen::Vector3d& c, double rest_gap, int rest_side) const;
+  void add_forces(const Points& x, Points& f, const double* mass, double reference_mass) const;
   void check_rows(const Points& m, const char* what) const;
 
   Tris faces_;
@@ -103,9 +151,12 @@ class Contact {
   double offset_;
   std::vector<int> surface_nodes_;
   std::vector<signed char>
-      side_;  // per surface node: -1 / +1 side of the midplane at reference, 0 none
+      side_;          // per surface node: -1 / +1 side of the midplane at reference, 0 none
+  Points reference_;  // #V x 3 reference positions, or 0 rows (no rest gaps)
   Points anchor_;
   std::vector<int> pair_node_, pair_tri_;
+  std::vector<double> rest_gap_;
+  std::vector<signed char> rest_side_;
 };
 
 }  // namespace foldkit

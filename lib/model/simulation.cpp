@@ -115,7 +115,11 @@ void Simulation::advance(StepLog* log) {
     fail("inverted elements (det <= 0)", static_cast<double>(inverted), inv_limit);
   if (contact_) {
     if (contact_->anchor().rows() == 0 || contact_->needs_rebuild(x_)) contact_->rebuild(x_);
-    contact_->add_forces(x_, f_);
+    // Node masses at t bound every pair's stiffness (docs/design.md section 4.7).
+    const std::vector<double>& vn = body_.nodal_volume0();
+    mass_.resize(vn.size());
+    for (std::size_t i = 0; i < vn.size(); ++i) mass_[i] = p_.density * vn[i];
+    contact_->add_forces(x_, f_, mass_, kContactReferenceVolume * p_.density * a_ * a_ * a_);
   }
   const std::vector<double>& vn0 = body_.nodal_volume0();
   const int nv = static_cast<int>(x_.rows());

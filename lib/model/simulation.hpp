@@ -3,7 +3,9 @@
 // the global step grid t_n = n dt.
 //
 // Per step n (t = n dt):
-//   f   = -dE/dx(x_n; t) + contact(x_n)        (elastic_body.hpp, contact.hpp)
+//   f   = -dE/dx(x_n; t) + contact(x_n)        (elastic_body.hpp, contact.hpp;
+//                                               pair stiffness scaled by the
+//                                               masses m = rho Vn0(t), rest gaps from X)
 //   f  -= gamma Vn0 v                          damping, as Tallinen's code
 //   v  += f / m dt,  m = rho Vn0               (Vn0: grown reference nodal volume)
 //   v  *= velocity_mask                        (only when the state has one)
@@ -94,6 +96,7 @@ class Simulation {
   ElasticBody body_;
   std::unique_ptr<Contact> contact_;
   std::vector<double> ke_;
+  std::vector<double> mass_;  // #V node masses rho Vn0(t), for the contact stiffness bound
 };
 
 }  // namespace foldkit

@@ -554,3 +554,278 @@ TEST(Contact, RejectsBadInput) {
   nan(1, 0) = std::nan("");
   EXPECT_THROW(c.rebuild(nan), Error);
 }
+
+// ---------------------------------------------------------------------------
+// Rest gaps, crossed nodes and the mass-scaled stiffness (docs/design.md
+// section 4.7)
+
+namespace {
+// Triangle 0-1-2 in z = 0 facing +z; node 3 at (0.2 a, 0.3 a, z) on a far
+// triangle 3-4-5. The closest point of node 3 is (0.2 a, 0.3 a, 0), weights
+// (0.5, 0.2, 0.3).
+Points node_over_triangle(double a, double z) {
+  Points x(6, 3);
+  x << 0, 0, 0, a, 0, 0, 0, a, 0, 0.2 * a, 0.3 * a, z, 0.2 * a, 5 * a, 5 * a, 5 * a, 0.3 * a, 5 * a;
+  return x;
+}
+Tris two_triangles() {
+  Tris f(2, 3);
+  f << 0, 1, 2, 3, 4, 5;
+  return f;
+}
+// Index of the pair (node 3, triangle 0) in c's lists.
+std::size_t node3_pair(const Contact& c) {
+  for (std::size_t q = 0; q < c.pairs(); ++q)
+    if (c.pair_nodes()[q] == 3 && c.pair_triangles()[q] == 0) return q;
+  ADD_FAILURE() << "no pair (3, 0)";
+  return 0;
+}
+}  // namespace
+
+TEST(Contact, PairCloserThanHcAtRestExertsNoForceAndResistsFurtherApproach) {
+  // At rest the node is 0.5 hc above the triangle: the old law pushed it with
+  // kc a^2 / 2 at step 0. With the rest gap 0.5 hc there is no force until
+  // the node comes closer, then kc a^2 (0.5 hc - d) / hc.
+  const double a = 0.1, K = 5.0, hc = 0.2 * a;
+  const Points X = node_over_triangle(a, 0.5 * hc);
+  Contact c(two_triangles(), 6, a, K, 1, 0, 0.0, X);
+  c.rebuild(X);
+  const std::size_t q = node3_pair(c);
+  EXPECT_NEAR(c.rest_gaps()[q], 0.5 * hc, 1e-15);
+  EXPECT_EQ(c.rest_sides()[q], 0);
+  EXPECT_EQ(c.active_pairs(X), 1u);  // closer than hc ...
+  EXPECT_EQ(c.loaded_pairs(X), 0u);  // ... but not loaded
+  Points F = Points::Zero(6, 3);
+  c.add_forces(X, F);
+  EXPECT_TRUE(all_zero(F));
+  // Moving away: still nothing.
+  Points x = node_over_triangle(a, 0.8 * hc);
+  F.setZero();
+  c.add_forces(x, F);
+  EXPECT_TRUE(all_zero(F));
+  // Closer: the penalty counts from the rest gap.
+  x = node_over_triangle(a, 0.3 * hc);
+  F.setZero();
+  c.add_forces(x, F);
+  const double mag = 10 * K * a * a * (0.5 * hc - 0.3 * hc) / hc;
+  EXPECT_NEAR(F(3, 2), mag, 1e-14 * mag);
+  EXPECT_NEAR(F(0, 2), -0.5 * mag, 1e-14 * mag);
+  EXPECT_EQ(c.loaded_pairs(x), 1u);
+  // Without a reference the old law holds (force at rest).
+  Contact old(two_triangles(), 6, a, K, 1, 0, 0.0, Points());
+  old.rebuild(X);
+  F.setZero();
+  old.add_forces(X, F);
+  EXPECT_NEAR(F(3, 2), 10 * K * a * a * 0.5, 1e-12);
+}
+
+TEST(Contact, SheetsTouchingAtRestStayStillAndNeverCrossFurtherIn) {
+  // Two sheets 0.1 a apart (0.5 hc) in their stress-free reference: no force
+  // at step 0; then the top sheet is pushed down by a load. Every top node
+  // stops above the bottom sheet and, being held from the rest gap, stays
+  // within the rest gap of where a penalty from 0.5 hc puts it.
+  const double a = 0.02, K = 5.0, rho = 0.01, gamma = 2.0;
+  const double m = rho * a * a * a, dt = 0.05 * std::sqrt(rho * a * a / K);
+  std::vector<Vector3d> pts;
+  std::vector<std::array<int, 3>> tris;
+  const int n = 7;
+  add_grid(pts, tris, n, n, a, 0, 0, 0, true);
+  add_grid(pts, tris, n - 2, n - 2, a, 1.3 * a, 1.2 * a, 0.1 * a, false);
+  const Points X = to_points(pts);
+  Points x = X;
+  const Tris f = to_tris(tris);
+  const int nb = n * n;
+  const Eigen::Index nv = x.rows();
+  Contact c(f, nv, a, K, 1, 0, 0.0, X);
+  c.rebuild(x);
+  ASSERT_GT(c.active_pairs(x), 20u);
+  Points F0 = Points::Zero(nv, 3);
+  c.add_forces(x, F0);
+  EXPECT_TRUE(all_zero(F0)) << "force at rest";
+  Points v = Points::Zero(nv, 3);
+  const double load = 0.05 * 10 * K * a * a;
+  for (int step = 0; step < 6000; ++step) {
+    if (c.needs_rebuild(x)) c.rebuild(x);
+    Points F = Points::Zero(nv, 3);
+    c.add_forces(x, F);
+    for (Eigen::Index i = nb; i < nv; ++i) {
+      F(i, 2) -= load + gamma * (a * a * a) * v(i, 2);
+      v(i, 2) += F(i, 2) / m * dt;
+      x(i, 2) += v(i, 2) * dt;
+      ASSERT_GT(x(i, 2), 0.0) << "top node " << i << " crossed at step " << step;
+    }
+  }
+  for (Eigen::Index i = nb; i < nv; ++i) {
+    EXPECT_GT(x(i, 2), 0.0);
+    EXPECT_LT(x(i, 2), 0.1 * a);
+    EXPECT_LT(v.row(i).norm(), 1e-6);
+  }
+}
+
+TEST(Contact, CrossedNodeIsPushedBackToItsRestSideAlongTheNormal) {
+  // At rest the node is 2 hc above the triangle (outer side). Now it is
+  // 0.3 hc below the interior: the separation law pushed it on down (-z); the
+  // crossing law pushes it up along the normal with kc a^2 (hc + d) / hc.
+  const double a = 0.1, K = 5.0, hc = 0.2 * a;
+  const Points X = node_over_triangle(a, 2 * hc);
+  Contact c(two_triangles(), 6, a, K, 1, 0, 0.0, X);
+  const Points x = node_over_triangle(a, -0.3 * hc);
+  c.rebuild(x);
+  const std::size_t q = node3_pair(c);
+  EXPECT_EQ(c.rest_sides()[q], 1);
+  EXPECT_EQ(c.rest_gaps()[q], hc);
+  Points F = Points::Zero(6, 3);
+  c.add_forces(x, F);
+  const double mag = 10 * K * a * a * (hc + 0.3 * hc) / hc;
+  EXPECT_NEAR(F(3, 2), mag, 1e-13 * mag);
+  EXPECT_NEAR(F(3, 0), 0.0, 1e-15);
+  EXPECT_NEAR(F(1, 2), -0.2 * mag, 1e-13 * mag);
+  // Without a reference: the old law, pushed further in.
+  Contact old(two_triangles(), 6, a, K, 1, 0, 0.0, Points());
+  old.rebuild(x);
+  F.setZero();
+  old.add_forces(x, F);
+  EXPECT_LT(F(3, 2), 0.0);
+  // A node that was on the inner side at rest (a thin body seen from inside)
+  // is not crossed there: it is pushed away from the triangle, further in.
+  Contact inner(two_triangles(), 6, a, K, 1, 0, 0.0, node_over_triangle(a, -2 * hc));
+  inner.rebuild(x);
+  EXPECT_EQ(inner.rest_sides()[node3_pair(inner)], -1);
+  F.setZero();
+  inner.add_forces(x, F);
+  EXPECT_NEAR(F(3, 2), -10 * K * a * a * (hc - 0.3 * hc) / hc, 1e-12);
+}
+
+TEST(Contact, CrossingNodeIsStoppedAndReturned) {
+  // A node driven through the triangle from above at a speed the rest-gap
+  // law alone would let through: the force keeps pointing back up (the
+  // separation law flips sign below the plane), so it comes back out.
+  const double a = 0.02, K = 5.0, rho = 0.01;
+  const double m = rho * a * a * a, dt = 0.05 * std::sqrt(rho * a * a / K);
+  const double hc = 0.2 * a, kc = 10 * K;
+  Points x(6, 3);
+  x << -3 * a, -3 * a, 0, 4 * a, -3 * a, 0, -3 * a, 4 * a, 0, 0.1 * a, 0.2 * a, 0.9 * a, 0.1 * a,
+      0.2 * a, 8 * a, 1.1 * a, 0.2 * a, 8 * a;
+  Tris f(2, 3);
+  f << 0, 1, 2, 3, 5, 4;
+  const Points X = x;
+  // Speed to reach 1.5 hc into a penalty from hc: through the plane at 0.5 hc.
+  const double v0 = 1.5 * hc * std::sqrt(kc * a * a / (m * hc));
+  auto run = [&](const Points& reference) {
+    Contact c(f, 6, a, K, 1, 0, 0.0, reference);
+    Points y = x;
+    double v = -v0, zmin = 1e9;
+    for (int step = 0; step < 4000; ++step) {
+      if (c.needs_rebuild(y)) c.rebuild(y);
+      Points F = Points::Zero(6, 3);
+      c.add_forces(y, F);
+      v += F(3, 2) / m * dt;
+      y(3, 2) += v * dt;
+      zmin = std::min(zmin, y(3, 2));
+    }
+    return std::make_pair(zmin, y(3, 2));
+  };
+  const auto [zmin_new, z_new] = run(X);
+  EXPECT_NEAR(zmin_new, -0.5 * hc, 0.05 * hc);  // energy: 1.5 hc of a penalty from hc
+  EXPECT_GT(z_new, hc);                         // back out on its own side
+  const auto [zmin_old, z_old] = run(Points());
+  EXPECT_LT(z_old, -hc);  // the separation law pushed it on through
+  (void)zmin_old;
+}
+
+TEST(Contact, LightPairsGetTheReferencePairsOneStepResponse) {
+  // Node 3 over the triangle at 0.5 hc (far at rest). Masses m_node and
+  // m_vertex: reduced mass 1 / (1/m3 + (0.25 + 0.04 + 0.09)/m_v).
+  const double a = 0.1, K = 5.0, rho = 0.01, hc = 0.2 * a;
+  const double dt = 0.05 * std::sqrt(rho * a * a / K), m_ref = 0.5 * rho * a * a * a;
+  const Points x = node_over_triangle(a, 0.5 * hc);
+  Contact c(two_triangles(), 6, a, K, 1, 0, 0.0, node_over_triangle(a, 3 * hc));
+  c.rebuild(x);
+  const double full = 10 * K * a * a * 0.5;
+  // Heavy pair: the full penalty.
+  std::vector<double> mass(6, 10 * m_ref);
+  Points F = Points::Zero(6, 3);
+  c.add_forces(x, F, mass, m_ref);
+  EXPECT_NEAR(F(3, 2), full, 1e-13 * full);
+  // Light pair (a node of 0.002 rho a^3 as on brain_simp_red.mesh).
+  mass.assign(6, 0.01 * rho * a * a * a);
+  mass[3] = 0.002 * rho * a * a * a;
+  const double m_pair = 1.0 / (1.0 / mass[3] + 0.38 / mass[0]);
+  F.setZero();
+  c.add_forces(x, F, mass, m_ref);
+  EXPECT_NEAR(F(3, 2), full * m_pair / m_ref, 1e-12 * full);
+  // Its one-step response k dt^2 / m_pair: 0.25 (kc 10 K, hc = 0.2 a), the
+  // reference pair's, instead of 0.25 m_ref / m_pair = 160 unscaled.
+  const double k = F(3, 2) / (0.5 * hc);
+  EXPECT_NEAR(k * dt * dt / m_pair, 0.25, 1e-12);
+  EXPECT_THROW(c.add_forces(x, F, std::vector<double>(5, 1.0), m_ref), Error);
+  EXPECT_THROW(c.add_forces(x, F, mass, 0.0), Error);
+  mass[3] = 0.0;
+  EXPECT_THROW(c.add_forces(x, F, mass, m_ref), Error);
+}
+
+TEST(Contact, LightNodeIntegratedExplicitlyStaysBounded) {
+  // The failure on real brains in miniature: a node of 0.002 rho a^3 pressed
+  // 0.1 hc into its rest gap. Unscaled, omega dt = sqrt(160) and the
+  // explicit step diverges at once; scaled, it oscillates with omega dt = 0.5
+  // and never moves more than a fraction of hc per step.
+  const double a = 0.1, K = 5.0, rho = 0.01, hc = 0.2 * a;
+  const double dt = 0.05 * std::sqrt(rho * a * a / K), m_ref = 0.5 * rho * a * a * a;
+  const Points X = node_over_triangle(a, 0.5 * hc);
+  std::vector<double> mass(6, 1e6);  // triangle held still
+  mass[3] = 0.002 * rho * a * a * a;
+  auto run = [&](bool scaled) {
+    Contact c(two_triangles(), 6, a, K, 1, 0, 0.0, X);
+    c.rebuild(X);
+    Points x = node_over_triangle(a, 0.4 * hc);
+    double v = 0.0, max_step = 0.0;
+    for (int step = 0; step < 200; ++step) {
+      Points F = Points::Zero(6, 3);
+      if (scaled)
+        c.add_forces(x, F, mass, m_ref);
+      else
+        c.add_forces(x, F);
+      v += F(3, 2) / mass[3] * dt;
+      x(3, 2) += v * dt;
+      max_step = std::max(max_step, std::abs(v * dt));
+      if (!(max_step < 100 * hc)) break;
+    }
+    return max_step;
+  };
+  EXPECT_LT(run(true), 0.1 * hc);
+  EXPECT_GT(run(false), hc);
+}
+
+TEST(Contact, RestDataAndMassScaledForcesAreSameBytesForAnyThreadCountAndRestart) {
+  TwoSheets s = two_sheets(60, 5);
+  Points y = s.x;
+  y.col(2).array() -= 0.02 * s.a;  // pressed 0.1 hc into the rest gaps
+  std::vector<double> mass(static_cast<std::size_t>(s.x.rows()));
+  for (std::size_t i = 0; i < mass.size(); ++i)
+    mass[i] = 0.01 * s.a * s.a * s.a * (0.002 + 0.5 * static_cast<double>(i % 7) / 7.0);
+  const double m_ref = 0.5 * 0.01 * s.a * s.a * s.a;
+  auto run = [&](int threads, const Points& anchor) {
+    omp_set_num_threads(threads);
+    Contact c(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, s.x);
+    c.rebuild(anchor);
+    Points F = Points::Constant(s.x.rows(), 3, 0.125);
+    c.add_forces(y, F, mass, m_ref);
+    return std::make_pair(c.rest_gaps(), F);
+  };
+  const auto [g1, F1] = run(1, s.x);
+  const auto [g2, F2] = run(2, s.x);
+  omp_set_num_threads(omp_get_num_procs());
+  ASSERT_GT(g1.size(), 1000u);
+  EXPECT_LT(*std::min_element(g1.begin(), g1.end()), 0.2 * s.a);  // rest gaps in use
+  EXPECT_EQ(g1, g2);
+  EXPECT_EQ(0, std::memcmp(F1.data(), F2.data(), sizeof(double) * F1.size()));
+  EXPECT_FALSE(all_zero(F1 - Points::Constant(s.x.rows(), 3, 0.125)));
+  // A restart rebuilds at the stored anchor and recomputes the rest data from
+  // the reference: same bytes.
+  Contact first(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, s.x);
+  first.rebuild(s.x);
+  Contact restarted(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, s.x);
+  restarted.rebuild(first.anchor());
+  EXPECT_EQ(first.rest_gaps(), restarted.rest_gaps());
+  EXPECT_EQ(first.rest_sides(), restarted.rest_sides());
+}
