@@ -140,11 +140,10 @@ void Contact::rebuild(const Points& anchor) {
       pair_node_.push_back(surface_nodes_[i]);
       pair_tri_.push_back(t);
     }
-  // Rest gap and rest side of every pair, from the reference positions (the
-  // stress-free state): a function of the pair alone, so a rebuild at a
-  // stored anchor reproduces them and no state is needed beyond X.
+  // Rest gap of every pair, from the reference positions (the stress-free
+  // state): a function of the pair alone, so a rebuild at a stored anchor
+  // reproduces it and no state is needed beyond X.
   rest_gap_.assign(pair_node_.size(), hc_);
-  rest_side_.assign(pair_node_.size(), 0);
   if (reference_.rows() == num_points_) {
     const std::ptrdiff_t np = static_cast<std::ptrdiff_t>(pair_node_.size());
 #pragma omp parallel for schedule(static) if (np > kMinParallel)
@@ -154,12 +153,8 @@ void Contact::rebuild(const Points& anchor) {
       const Eigen::Vector3d p = row3(reference_, pair_node_[k]), a = row3(reference_, faces_(t, 0)),
                             b = row3(reference_, faces_(t, 1)), c = row3(reference_, faces_(t, 2));
       const ClosestPoint cp = point_triangle_distance(p, a, b, c);
-      if (cp.distance < hc_) {
-        rest_gap_[k] = cp.distance;  // touching at rest: resist only further approach
-      } else {
-        const double s = (p - a).dot((b - a).cross(c - a));
-        rest_side_[k] = s > 0.0 ? 1 : (s < 0.0 ? -1 : 0);
-      }
+      // Touching at rest: resist only further approach.
+      if (cp.distance < hc_) rest_gap_[k] = cp.distance;
     }
   }
   anchor_ = anchor;
@@ -184,32 +179,19 @@ void Contact::add_forces(const Points& x, Points& f, const std::vector<double>& 
 
 Contact::PairLaw Contact::pair_law(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                                   double rest_gap, int rest_side) const {
+                                   double rest_gap) const {
   PairLaw r{};
   r.cp = point_triangle_distance(p, a, b, c);
   if (!(r.cp.distance < hc_)) return r;
-  const Eigen::Vector3d nrm = (b - a).cross(c - a);
-  const double len = nrm.norm();
-  // Crossed: the closest point is inside the face and the node is on the other
-  // side of the triangle's plane than at rest. Push it back to its rest side
-  // along the normal (Tallinen), with the depth counted as negative gap, so the
-  // force grows on through the crossing instead of reversing.
-  if (rest_side != 0 && len > 0.0 && r.cp.u > 0.0 && r.cp.v > 0.0 && r.cp.w > 0.0) {
-    const double s = (p - r.cp.point).dot(nrm);
-    if ((rest_side > 0 && s < 0.0) || (rest_side < 0 && s > 0.0)) {
-      r.dir = (static_cast<double>(rest_side) / len) * nrm;
-      r.depth = rest_gap + r.cp.distance;
-      r.active = true;
-      return r;
-    }
-  }
   if (!(r.cp.distance < rest_gap)) return r;
   if (r.cp.distance > 1e-6 * hc_) {
     r.dir = (p - r.cp.point) / r.cp.distance;
   } else {
-    // Node on the triangle: push it out along the normal, to its rest side.
+    // Node on the triangle: push it out along the outward normal.
+    r.dir = (b - a).cross(c - a);
+    const double len = r.dir.norm();
     if (!(len > 0.0)) return r;
-    r.dir = (rest_side < 0 ? -1.0 / len : 1.0 / len) * nrm;
+    r.dir /= len;
   }
   r.depth = rest_gap - r.cp.distance;
   r.active = true;
@@ -230,7 +212,7 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
     r.active = false;
     const int t = pair_tri_[k], n = pair_node_[k];
     const PairLaw law = pair_law(row3(x, n), row3(x, faces_(t, 0)), row3(x, faces_(t, 1)),
-                                 row3(x, faces_(t, 2)), rest_gap_[k], rest_side_[k]);
+                                 row3(x, faces_(t, 2)), rest_gap_[k]);
     if (!law.active) continue;
     double stiffness = scale;
     if (mass) {
@@ -289,7 +271,7 @@ std::size_t Contact::loaded_pairs(const Points& x) const {
   for (std::size_t q = 0; q < pair_node_.size(); ++q) {
     const int t = pair_tri_[q];
     if (pair_law(row3(x, pair_node_[q]), row3(x, faces_(t, 0)), row3(x, faces_(t, 1)),
-                 row3(x, faces_(t, 2)), rest_gap_[q], rest_side_[q])
+                 row3(x, faces_(t, 2)), rest_gap_[q])
             .active)
       ++n;
   }

@@ -8,21 +8,18 @@
 // the triangle's vertices with the barycentric weights of the closest point,
 // so linear and angular momentum are conserved.
 //
-// Rest gaps and sides (given reference positions X): a pair already closer
-// than hc in X has g = its distance in X, so the stress-free start exerts no
-// force and the gap only resists further approach; other pairs have g = hc
-// and remember the side of the triangle's plane the node was on in X. Such a
-// node found on the other side, over the triangle's face, has crossed it: it
-// is pushed back to its rest side along the triangle normal with
-// kc a^2 (g + d) / hc (Tallinen pushes crossed nodes out along the normal;
-// the separation would drive them on through). Both are functions of X and
-// the pair only, so a rebuild at a stored anchor reproduces them.
+// Rest gaps (given reference positions X): a pair already closer than hc in
+// X has g = its distance in X, so the stress-free start exerts no force and
+// the gap only resists further approach; other pairs have g = hc. g is a
+// function of X and the pair only, so a rebuild at a stored anchor
+// reproduces it. (Tallinen's push of crossed nodes along the triangle normal
+// was measured and left out: docs/design.md section 4.7.)
 //
 // Light nodes: with node masses, a pair's stiffness kc a^2 / hc is scaled by
 // min(1, m / m_ref), m the reduced mass of the node and the triangle's closest
 // point, m_ref = kContactReferenceVolume rho a^3. A node of 0.002 rho a^3 (as
 // on real brain meshes, whose surface is finer than a in places) would
-// otherwise oscillate at omega dt = 13 and explode in one step.
+// otherwise oscillate at omega dt = 8 and explode within a few steps.
 //
 // Proximity lists (Verlet skin): rebuild(anchor) lists every node-triangle
 // pair closer than hs = 0.6 a at the anchor. While no surface node has moved
@@ -109,14 +106,11 @@ class Contact {
   std::size_t pairs() const { return pair_node_.size(); }
   // Pairs currently closer than hc (whether loaded or not).
   std::size_t active_pairs(const Points& x) const;
-  // Pairs currently exerting a force: closer than their rest gap, or crossed.
+  // Pairs currently exerting a force: closer than their rest gap.
   std::size_t loaded_pairs(const Points& x) const;
-  // Per pair (same order as pair_nodes()): contact distance of the pair, hc or
-  // the smaller distance at the reference positions; and the side of the
-  // triangle's plane the node was on at rest (+1 outer, -1 inner, 0 none:
-  // no reference, or closer than hc at rest).
+  // Per pair (same order as pair_nodes()): its contact distance g, hc or the
+  // smaller distance at the reference positions.
   const std::vector<double>& rest_gaps() const { return rest_gap_; }
-  const std::vector<signed char>& rest_sides() const { return rest_side_; }
 
   // Pair p is (pair_nodes()[p], pair_triangles()[p]), sorted by node, then
   // triangle; triangle ids are rows of surface_faces.
@@ -140,7 +134,7 @@ class Contact {
     bool active;
   };
   PairLaw pair_law(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                   const Eigen::Vector3d& c, double rest_gap, int rest_side) const;
+                   const Eigen::Vector3d& c, double rest_gap) const;
   void add_forces(const Points& x, Points& f, const double* mass, double reference_mass) const;
   void check_rows(const Points& m, const char* what) const;
 
@@ -156,7 +150,6 @@ class Contact {
   Points anchor_;
   std::vector<int> pair_node_, pair_tri_;
   std::vector<double> rest_gap_;
-  std::vector<signed char> rest_side_;
 };
 
 }  // namespace foldkit

@@ -556,7 +556,7 @@ TEST(Contact, RejectsBadInput) {
 }
 
 // ---------------------------------------------------------------------------
-// Rest gaps, crossed nodes and the mass-scaled stiffness (docs/design.md
+// Rest gaps and the mass-scaled stiffness (docs/design.md
 // section 4.7)
 
 namespace {
@@ -592,7 +592,6 @@ TEST(Contact, PairCloserThanHcAtRestExertsNoForceAndResistsFurtherApproach) {
   c.rebuild(X);
   const std::size_t q = node3_pair(c);
   EXPECT_NEAR(c.rest_gaps()[q], 0.5 * hc, 1e-15);
-  EXPECT_EQ(c.rest_sides()[q], 0);
   EXPECT_EQ(c.active_pairs(X), 1u);  // closer than hc ...
   EXPECT_EQ(c.loaded_pairs(X), 0u);  // ... but not loaded
   Points F = Points::Zero(6, 3);
@@ -662,77 +661,6 @@ TEST(Contact, SheetsTouchingAtRestStayStillAndNeverCrossFurtherIn) {
   }
 }
 
-TEST(Contact, CrossedNodeIsPushedBackToItsRestSideAlongTheNormal) {
-  // At rest the node is 2 hc above the triangle (outer side). Now it is
-  // 0.3 hc below the interior: the separation law pushed it on down (-z); the
-  // crossing law pushes it up along the normal with kc a^2 (hc + d) / hc.
-  const double a = 0.1, K = 5.0, hc = 0.2 * a;
-  const Points X = node_over_triangle(a, 2 * hc);
-  Contact c(two_triangles(), 6, a, K, 1, 0, 0.0, X);
-  const Points x = node_over_triangle(a, -0.3 * hc);
-  c.rebuild(x);
-  const std::size_t q = node3_pair(c);
-  EXPECT_EQ(c.rest_sides()[q], 1);
-  EXPECT_EQ(c.rest_gaps()[q], hc);
-  Points F = Points::Zero(6, 3);
-  c.add_forces(x, F);
-  const double mag = 10 * K * a * a * (hc + 0.3 * hc) / hc;
-  EXPECT_NEAR(F(3, 2), mag, 1e-13 * mag);
-  EXPECT_NEAR(F(3, 0), 0.0, 1e-15);
-  EXPECT_NEAR(F(1, 2), -0.2 * mag, 1e-13 * mag);
-  // Without a reference: the old law, pushed further in.
-  Contact old(two_triangles(), 6, a, K, 1, 0, 0.0, Points());
-  old.rebuild(x);
-  F.setZero();
-  old.add_forces(x, F);
-  EXPECT_LT(F(3, 2), 0.0);
-  // A node that was on the inner side at rest (a thin body seen from inside)
-  // is not crossed there: it is pushed away from the triangle, further in.
-  Contact inner(two_triangles(), 6, a, K, 1, 0, 0.0, node_over_triangle(a, -2 * hc));
-  inner.rebuild(x);
-  EXPECT_EQ(inner.rest_sides()[node3_pair(inner)], -1);
-  F.setZero();
-  inner.add_forces(x, F);
-  EXPECT_NEAR(F(3, 2), -10 * K * a * a * (hc - 0.3 * hc) / hc, 1e-12);
-}
-
-TEST(Contact, CrossingNodeIsStoppedAndReturned) {
-  // A node driven through the triangle from above at a speed the rest-gap
-  // law alone would let through: the force keeps pointing back up (the
-  // separation law flips sign below the plane), so it comes back out.
-  const double a = 0.02, K = 5.0, rho = 0.01;
-  const double m = rho * a * a * a, dt = 0.05 * std::sqrt(rho * a * a / K);
-  const double hc = 0.2 * a, kc = 10 * K;
-  Points x(6, 3);
-  x << -3 * a, -3 * a, 0, 4 * a, -3 * a, 0, -3 * a, 4 * a, 0, 0.1 * a, 0.2 * a, 0.9 * a, 0.1 * a,
-      0.2 * a, 8 * a, 1.1 * a, 0.2 * a, 8 * a;
-  Tris f(2, 3);
-  f << 0, 1, 2, 3, 5, 4;
-  const Points X = x;
-  // Speed to reach 1.5 hc into a penalty from hc: through the plane at 0.5 hc.
-  const double v0 = 1.5 * hc * std::sqrt(kc * a * a / (m * hc));
-  auto run = [&](const Points& reference) {
-    Contact c(f, 6, a, K, 1, 0, 0.0, reference);
-    Points y = x;
-    double v = -v0, zmin = 1e9;
-    for (int step = 0; step < 4000; ++step) {
-      if (c.needs_rebuild(y)) c.rebuild(y);
-      Points F = Points::Zero(6, 3);
-      c.add_forces(y, F);
-      v += F(3, 2) / m * dt;
-      y(3, 2) += v * dt;
-      zmin = std::min(zmin, y(3, 2));
-    }
-    return std::make_pair(zmin, y(3, 2));
-  };
-  const auto [zmin_new, z_new] = run(X);
-  EXPECT_NEAR(zmin_new, -0.5 * hc, 0.05 * hc);  // energy: 1.5 hc of a penalty from hc
-  EXPECT_GT(z_new, hc);                         // back out on its own side
-  const auto [zmin_old, z_old] = run(Points());
-  EXPECT_LT(z_old, -hc);  // the separation law pushed it on through
-  (void)zmin_old;
-}
-
 TEST(Contact, LightPairsGetTheReferencePairsOneStepResponse) {
   // Node 3 over the triangle at 0.5 hc (far at rest). Masses m_node and
   // m_vertex: reduced mass 1 / (1/m3 + (0.25 + 0.04 + 0.09)/m_v).
@@ -755,7 +683,7 @@ TEST(Contact, LightPairsGetTheReferencePairsOneStepResponse) {
   c.add_forces(x, F, mass, m_ref);
   EXPECT_NEAR(F(3, 2), full * m_pair / m_ref, 1e-12 * full);
   // Its one-step response k dt^2 / m_pair: 0.25 (kc 10 K, hc = 0.2 a), the
-  // reference pair's, instead of 0.25 m_ref / m_pair = 160 unscaled.
+  // reference pair's, instead of 0.25 m_ref / m_pair = 67 unscaled.
   const double k = F(3, 2) / (0.5 * hc);
   EXPECT_NEAR(k * dt * dt / m_pair, 0.25, 1e-12);
   EXPECT_THROW(c.add_forces(x, F, std::vector<double>(5, 1.0), m_ref), Error);
@@ -766,7 +694,7 @@ TEST(Contact, LightPairsGetTheReferencePairsOneStepResponse) {
 
 TEST(Contact, LightNodeIntegratedExplicitlyStaysBounded) {
   // The failure on real brains in miniature: a node of 0.002 rho a^3 pressed
-  // 0.1 hc into its rest gap. Unscaled, omega dt = sqrt(160) and the
+  // 0.1 hc into its rest gap. Unscaled, omega dt = sqrt(62.5) and the
   // explicit step diverges at once; scaled, it oscillates with omega dt = 0.5
   // and never moves more than a fraction of hc per step.
   const double a = 0.1, K = 5.0, rho = 0.01, hc = 0.2 * a;
@@ -827,5 +755,4 @@ TEST(Contact, RestDataAndMassScaledForcesAreSameBytesForAnyThreadCountAndRestart
   Contact restarted(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, s.x);
   restarted.rebuild(first.anchor());
   EXPECT_EQ(first.rest_gaps(), restarted.rest_gaps());
-  EXPECT_EQ(first.rest_sides(), restarted.rest_sides());
 }
