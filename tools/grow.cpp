@@ -139,8 +139,11 @@ ToolSpec spec() {
       "checked (results/stability/grow.md): a --dt-scale beyond which every measured run blew "
       "up, given the mesh's thinnest tet and node, is refused (exit 1, naming them); on the first "
       "segment grow warns for a dt-scale above the stable one estimated from the thinnest "
-      "tet and node, for an initial thickness below 0.5 mesh spacings, for contact already "
-      "active at the start, and for a contact stiffness below 1 or times dt-scale^2 above 300.",
+      "tet and node, for an initial thickness below 0.5 mesh spacings, and for a contact "
+      "stiffness below 1 or times dt-scale^2 above 300. Surface pairs already closer than "
+      "the contact distance in the reference state (touching sulcal walls, fine patches of a "
+      "coarse mesh) keep their rest gap as contact distance and exert no force at rest "
+      "(docs/design.md section 4.7).",
       {kTallinen2016, kStudy}};
 }
 
@@ -217,6 +220,7 @@ void run() {
   info(stability.summary);
   if (!stability.refusal.empty()) throw Error(stability.refusal);
   for (const std::string& w : stability.warnings) warn(w);
+  for (const std::string& n : stability.notes) info(n);
   const long long n0 = start_step(s, dt, first);
   const long long n1 = std::max(n0, step_of_time(t_of_ga(opt.to_ga), dt));
 

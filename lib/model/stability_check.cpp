@@ -87,19 +87,19 @@ StabilityReport check_stability(const State& s, bool first, const std::string& s
         ": too soft to stop folds from interpenetrating (measured: 50 intersecting triangle "
         "pairs at 40 GW with kc 0.1, none with 10)");
   if (p.contact) {
-    // Surfaces closer than hc in the stress-free reference are pushed apart
-    // at once by the full penalty: on small surface nodes that is a blow-up
-    // at step 1 (brain_simp_red.mesh).
+    // Surfaces closer than hc in the stress-free reference keep their rest
+    // gap as contact distance (no force at rest, docs/design.md section
+    // 4.7): told, since they change what contact does near them.
     Contact c(boundary_faces(s.tets), s.x.rows(), a, p.bulk, s.hemispheres, s.midplane_axis,
               s.midplane_offset, s.X, p.contact_stiffness);
     c.rebuild(s.x);
     const std::size_t n = c.active_pairs(s.x);
     if (n > 0)
-      rep.warnings.push_back(
-          "contact is active in the initial state: " + std::to_string(n) +
-          " surface node-triangle pairs are closer than hc = 0.2 a (" + num(c.hc()) +
-          "), so the penalty pushes them apart from step 1 (a blow-up when the nodes are "
-          "small); remesh with a spacing below the narrowest gap, or --no-contact");
+      rep.notes.push_back("contact: " + std::to_string(n) +
+                          " surface node-triangle pairs are closer than hc = 0.2 a (" +
+                          num(c.hc()) +
+                          ") in the reference state: their rest gaps are their contact "
+                          "distance (docs/design.md section 4.7)");
   }
   return rep;
 }

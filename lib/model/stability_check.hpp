@@ -31,9 +31,12 @@ struct StabilityReport {
   std::string refusal;
   // On the first segment only: dt-scale above `estimate`, an unresolved
   // cortex (Hi / a below kMinThicknessOverSpacing), a contact stiffness
-  // outside [kMinContactStiffness, kMaxContactStiffnessDt2 / dt_scale^2],
-  // contact active in the initial state.
+  // outside [kMinContactStiffness, kMaxContactStiffnessDt2 / dt_scale^2].
   std::vector<std::string> warnings;
+  // On the first segment only, facts worth a line (grow's info): surface
+  // pairs already closer than hc in the reference state, which keep their
+  // rest gap as contact distance (docs/design.md section 4.7).
+  std::vector<std::string> notes;
 };
 
 // s: a state with its parameters set (s.params), s.X / s.tets its reference

@@ -65,15 +65,16 @@ grep -q "warning: initial cortical thickness 1.48 mm is 0.32 mesh spacings" err.
 "$BIN/grow" -q t2.vtu --to-ga 22.1 -o t3.vtu 2>err.txt
 [ -s err.txt ] && fail "second segment warns again: $(cat err.txt)"
 # The shared meshes are not refused; brain_simp_red.mesh has surfaces closer
-# than the contact distance in its reference state: warned, and (rest gaps,
+# than the contact distance in its reference state: told, and (rest gaps,
 # docs/design.md section 4.7) it runs, as it does without contact.
 if [ -f "$SHARED/data/sphere5.mesh" ] && [ -f "$SHARED/data/brain_simp_red.mesh" ]; then
   "$BIN/mesh-prep" -q "$SHARED/data/sphere5.mesh" -o sph.vtu
   "$BIN/grow" -q sph.vtu --to-ga 22.05 -o sph1.vtu --threads 1
   "$BIN/mesh-prep" -q "$SHARED/data/brain_simp_red.mesh" -o bsr.vtu
   "$BIN/grow" bsr.vtu --to-ga 22.05 -o x.vtu --threads 1 2>err.txt || { cat err.txt >&2; fail "brain_simp_red with contact failed"; }
-  grep -Eq "warning: contact is active in the initial state: [0-9]+ surface node-triangle pairs" \
-    err.txt || fail "no contact warning for brain_simp_red"
+  grep -Eq "grow: contact: [0-9]+ surface node-triangle pairs are closer than hc .* in the reference state: their rest gaps" \
+    err.txt || fail "no rest-gap note for brain_simp_red"
+  grep -q "warning" err.txt && { cat err.txt >&2; fail "brain_simp_red warns"; }
   "$BIN/grow" -q bsr.vtu --to-ga 22.05 -o bsr1.vtu --threads 1 --no-contact
 else
   echo "shared meshes absent: sphere5/brain_simp_red part skipped"
