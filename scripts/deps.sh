@@ -18,6 +18,8 @@ pkgs=(
   gnuplot-nox        # charts
   jq                 # pipelines/spangy_accuracy: collecting JSON results into CSV
   python3-meshio     # tests only: proves our VTK files are readable by meshio
+  slurm-wlm slurmctld slurmd  # tests only: a one-node Slurm for tests/cli/slurm_paper.sh
+  munge              # Slurm's authentication daemon (started by that test, in its temp dir)
 )
 missing=()
 for p in "${pkgs[@]}"; do
