@@ -20,6 +20,11 @@ PREP_OPTS ?=
 GROW_OPTS ?= --dt-scale 3
 SPANGY_OPTS ?= --eigenpairs 1500
 Q         := --quiet --force
+# Slurm job names (EXEC=slurm, pipelines/common.mk): foldkit-demo[-brain]-<step>
+job       := foldkit-demo$(brain_suffix)
+# $(call opt_value,--opt,WORDS): the word after --opt in WORDS (for the
+# mesh-prep estimate: its --surface-spacing, mesh-prep's default 0.05 else)
+opt_value = $(if $(filter $(1),$(firstword $(2))),$(word 2,$(2)),$(if $(2),$(call opt_value,$(1),$(wordlist 2,999,$(2)))))
 
 STATES   := $(GA:%=$(W)/state-GA%.vtu)
 SURFACES := $(GA:%=$(W)/surface-GA%.vtu)
@@ -37,12 +42,12 @@ $(R)/brain.txt: $(brain_prereq)
 $(W)/state-GA$(firstword $(GA)).vtu: $(BIN)/mesh-prep $(brain_prereq)
 	@mkdir -p $(@D)
 	@echo "[demo] mesh-prep: $(BRAIN_LABEL) at GA $(firstword $(GA))"
-	@$(BIN)/mesh-prep $(brain_args) $(PREP_OPTS) $(Q) -o $@
+	@$(call heavy,$(job)-mesh-prep,mesh-prep,$(or $(call opt_value,--surface-spacing,$(PREP_OPTS)),0.05)) $(BIN)/mesh-prep $(brain_args) $(PREP_OPTS) $(Q) -o $@
 
 define grow_rule
 $(W)/state-GA$(2).vtu: $(W)/state-GA$(1).vtu $(BIN)/grow
 	@echo "[demo] grow $(1) -> $(2) GW (Hi $(HI) mm)"
-	@$(BIN)/grow $$< --to-ga $(2) --thickness-mm $(HI) $(GROW_OPTS) $(Q) -o $$@
+	@$(call heavy,$(job)-grow-$(1)-$(2),grow,$$<) $(BIN)/grow $$< --to-ga $(2) --thickness-mm $(HI) $(GROW_OPTS) $(Q) -o $$@
 endef
 $(foreach p,$(call pairs,$(GA)),$(eval $(call grow_rule,$(word 1,$(subst :, ,$(p))),$(word 2,$(subst :, ,$(p))))))
 
@@ -55,7 +60,7 @@ $(W)/gi-GA%.json: $(W)/surface-GA%.vtu $(BIN)/gi
 
 $(W)/spangy-GA%.json: $(W)/surface-GA%.vtu $(BIN)/spangy
 	@echo "[demo] spangy GA $*"
-	@$(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
+	@$(call heavy,$(job)-spangy-$*,spangy,$<) $(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
 
 $(R)/surface-GA%.png: $(W)/surface-GA%.vtu $(BIN)/render
 	@mkdir -p $(@D)

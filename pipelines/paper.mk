@@ -37,6 +37,10 @@ SPACING_MAX ?= 0.06
 spacing_rule = $(shell awk -v h=$(1) -v r=$(CORTEX_ELEMENTS) -v lo=$(SPACING_MIN) -v hi=$(SPACING_MAX) \
   'BEGIN { a = h / 59 / r; if (a < lo) a = lo; if (a > hi) a = hi; printf "%.4g", a }')
 spacing = $(or $(SPACING_$(1)),$(call spacing_rule,$(1)))
+# Slurm job names (EXEC=slurm, pipelines/common.mk): foldkit[-brain]-Hi<h>-<step>
+job := foldkit$(brain_suffix)
+# Hi<h>-s<a>/GA<g> -> Hi<h>-spangy-<g>
+spangy_job = $(firstword $(subst -s, ,$(dir $(1))))-spangy-$(patsubst GA%,%,$(notdir $(1)))
 # Run folder of a thickness
 run = $(W)/Hi$(1)-s$(call spacing,$(1))
 
@@ -44,14 +48,14 @@ define hi_rules
 $(call run,$(1))/GA$(firstword $(GA))/state.vtu: $(BIN)/mesh-prep $(brain_prereq)
 	@mkdir -p $$(@D)
 	@echo "[paper] Hi $(1): mesh-prep $(BRAIN_LABEL) (surface spacing $(call spacing,$(1)))"
-	@/usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/mesh-prep $(brain_args) --surface-spacing $(call spacing,$(1)) $(Q) -o $$@
+	@$(call heavy,$(job)-Hi$(1)-mesh-prep,mesh-prep,$(call spacing,$(1))) /usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/mesh-prep $(brain_args) --surface-spacing $(call spacing,$(1)) $(Q) -o $$@
 endef
 
 define grow_rule
 $(call run,$(1))/GA$(3)/state.vtu: $(call run,$(1))/GA$(2)/state.vtu $(BIN)/grow
 	@mkdir -p $$(@D)
 	@echo "[paper] Hi $(1): grow $(2) -> $(3) GW"
-	@/usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/grow $$< --to-ga $(3) --thickness-mm $(1) $(Q) -o $$@
+	@$(call heavy,$(job)-Hi$(1)-grow-$(2)-$(3),grow,$$<) /usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/grow $$< --to-ga $(3) --thickness-mm $(1) $(Q) -o $$@
 endef
 
 $(foreach h,$(HI),$(eval $(call hi_rules,$(h))))
@@ -65,7 +69,7 @@ $(foreach h,$(HI),$(foreach p,$(call pairs,$(GA)),$(eval $(call grow_rule,$(h),$
 	@$(BIN)/gi $< $(Q) -o $@
 %/spangy.json: %/surface-wang.vtu $(BIN)/spangy
 	@echo "[paper] spangy $(*:$(W)/%=%)"
-	@$(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
+	@$(call heavy,$(job)-$(call spangy_job,$(*:$(W)/%=%)),spangy,$<) $(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
 # One scale for every picture (0.17 mm per pixel), so growth shows.
 %/lateral.png: %/surface-wang.vtu $(BIN)/render
 	@$(BIN)/render $< --view lateral --width 720 --height 480 --fixed-scale 0.17 $(Q) -o $@
