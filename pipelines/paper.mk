@@ -17,6 +17,11 @@ MORPHO_GA ?= 29 32 34 36 40
 W      ?= build/work/paper$(brain_suffix)
 R      ?= results/paper$(brain_suffix)
 Q      := --quiet --force
+# THREADS=n: --threads n for mesh-prep, grow and spangy (empty: the tools'
+# default). The sbatch array recipe sets it from SLURM_CPUS_PER_TASK
+# (scripts/slurm/paper-array.sbatch); with EXEC=slurm each job gets it anyway.
+THREADS ?=
+T      := $(if $(THREADS),--threads $(THREADS))
 # N = 1700, not the study's 1500: on this brain lambda_1500 / lambda_1 is
 # 977-1065 depending on the mesh (P1 eigenvalues converge from above), so
 # band 6 (from 1024 lambda_1) exists at N = 1500 only on coarse surfaces;
@@ -48,14 +53,14 @@ define hi_rules
 $(call run,$(1))/GA$(firstword $(GA))/state.vtu: $(BIN)/mesh-prep $(brain_prereq)
 	@mkdir -p $$(@D)
 	@echo "[paper] Hi $(1): mesh-prep $(BRAIN_LABEL) (surface spacing $(call spacing,$(1)))"
-	@$(call heavy,$(job)-Hi$(1)-mesh-prep,mesh-prep,$(call spacing,$(1))) /usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/mesh-prep $(brain_args) --surface-spacing $(call spacing,$(1)) $(Q) -o $$@
+	@$(call heavy,$(job)-Hi$(1)-mesh-prep,mesh-prep,$(call spacing,$(1))) /usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/mesh-prep $(brain_args) --surface-spacing $(call spacing,$(1)) $(T) $(Q) -o $$@
 endef
 
 define grow_rule
 $(call run,$(1))/GA$(3)/state.vtu: $(call run,$(1))/GA$(2)/state.vtu $(BIN)/grow
 	@mkdir -p $$(@D)
 	@echo "[paper] Hi $(1): grow $(2) -> $(3) GW"
-	@$(call heavy,$(job)-Hi$(1)-grow-$(2)-$(3),grow,$$<) /usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/grow $$< --to-ga $(3) --thickness-mm $(1) $(Q) -o $$@
+	@$(call heavy,$(job)-Hi$(1)-grow-$(2)-$(3),grow,$$<) /usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/grow $$< --to-ga $(3) --thickness-mm $(1) $(T) $(Q) -o $$@
 endef
 
 $(foreach h,$(HI),$(eval $(call hi_rules,$(h))))
@@ -69,7 +74,7 @@ $(foreach h,$(HI),$(foreach p,$(call pairs,$(GA)),$(eval $(call grow_rule,$(h),$
 	@$(BIN)/gi $< $(Q) -o $@
 %/spangy.json: %/surface-wang.vtu $(BIN)/spangy
 	@echo "[paper] spangy $(*:$(W)/%=%)"
-	@$(call heavy,$(job)-$(call spangy_job,$(*:$(W)/%=%)),spangy,$<) $(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
+	@$(call heavy,$(job)-$(call spangy_job,$(*:$(W)/%=%)),spangy,$<) $(BIN)/spangy $< $(SPANGY_OPTS) $(T) $(Q) -o $@
 # One scale for every picture (0.17 mm per pixel), so growth shows.
 %/lateral.png: %/surface-wang.vtu $(BIN)/render
 	@$(BIN)/render $< --view lateral --width 720 --height 480 --fixed-scale 0.17 $(Q) -o $@

@@ -4,7 +4,8 @@
 # on exit), runs a two-thickness, two-segment sweep with tiny meshes. Checks:
 # the states, surfaces, GI, SPANGY (but timings) and the table are the bytes
 # of a local run of the same sweep; a run stopped half-way resumes from its
-# last finished state; sbatch --wait mode gives the same bytes; a failing
+# last finished state; sbatch --wait mode and the job-array recipe
+# (scripts/slurm/submit-paper.sh) give the same bytes; a failing
 # tool stops Make, leaves no file and is not retried; a job cancelled by
 # Slurm is resubmitted under --retries and fails without it.
 # Installs nothing: the Debian packages slurm-wlm and munge come from
@@ -130,6 +131,22 @@ sweep sbatch EXEC=slurm SLURM_SUBMIT=sbatch > sbatch.log 2>&1 || { cat sbatch.lo
 grep -q "slurm: foldkit-Hi5.96-grow-22.5-23: sbatch" sbatch.log || fail "the sbatch sweep did not use sbatch"
 [ -s sbatch/w/slurm/foldkit-Hi2.48-spangy-23.out ] || fail "sbatch left no job log"
 same sbatch
+
+# The job-array recipe (no make on the login node): one task per thickness,
+# then the table once both succeeded. Same bytes again.
+PAPER_HI="2.48 5.96" PAPER_TABLES="$PWD/array/r/table.csv" PAPER_LOGS="$PWD/array-logs" \
+  SBATCH_OPTS="--cpus-per-task 1 --mem 1G" "$root/scripts/slurm/submit-paper.sh" \
+  W="$PWD/array/w" R="$PWD/array/r" GA="22 22.5 23" SPACING_2.48=0.2 SPACING_5.96=0.2 \
+  SPANGY_OPTS="--eigenpairs 80" > array.log 2>&1 || { cat array.log; fail "submit-paper.sh failed"; }
+grep -q "^submitted: array [0-9]*" array.log || { cat array.log; fail "submit-paper.sh printed no job ids"; }
+for _ in $(seq 1 300); do
+  [ -z "$(squeue -h -o %i 2> /dev/null)" ] && break
+  sleep 0.5
+done
+[ -z "$(squeue -h -o %i)" ] && [ -s array/r/table.csv ] ||
+  { squeue; cat array.log array-logs/* 2> /dev/null; fail "the job array and its table job did not finish in 150 s"; }
+grep -q "paper-array: task 1: Hi 5.96 mm" array-logs/foldkit-paper-*_1.out || fail "array task 1 did not run Hi 5.96"
+same array
 
 # ---- failures ---------------------------------------------------------------
 # A tool that fails (grow backwards in time: exit 1) stops Make, leaves no
