@@ -27,7 +27,7 @@ constexpr double kGrading = 0.5;
 
 std::string g_input, g_output, g_report, g_distance = "triangle", g_mask = "uniform",
                                          g_midplane_axis = "y";
-bool g_half = false, g_no_optimise = false;
+bool g_half = false, g_no_optimise = false, g_remesh = false;
 double g_surface = kSurfaceSpacing, g_surface_mm = 0, g_interior = kInteriorSpacing,
        g_fine_depth = kFineDepth, g_grading = kGrading, g_sliver = 12.0, g_midplane_offset = 0;
 int g_hemispheres = 0;
@@ -88,6 +88,9 @@ void usage(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 30.0));
   app.add_flag("--no-optimise", g_no_optimise, "skip sliver perturbation and exudation");
+  app.add_flag("--remesh", g_remesh,
+               "INPUT a tet mesh: keep only its boundary surface and mesh it afresh at the "
+               "spacing options (for poor input meshes: tiny nodes, slivers)");
   app.add_option("--distance", g_distance,
                  "distance to surface: 'triangle' (nearest surface triangle) or 'node' (nearest "
                  "surface node, as the public codes)")
@@ -128,6 +131,7 @@ void run() {
   args.growth_mask = g_mask;
   if (g_opt_hemi->count()) args.hemispheres = g_hemispheres;
   args.midplane_axis = g_midplane_axis, args.midplane_offset = g_midplane_offset;
+  args.remesh = g_remesh;
   const MeshPrepPlan plan = plan_mesh_prep(args);
 
   // Mesh_3 reports no progress of its own: the bar moves by stage, weighted

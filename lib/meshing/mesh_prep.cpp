@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "io/mesh_io.hpp"
+#include "mesh/boundary.hpp"
 #include "mesh/check_closed_surface.hpp"
 #include "meshing/default_brain.hpp"
 #include "model/growth_schedule.hpp"
@@ -34,6 +35,7 @@ MeshPrepPlan plan_mesh_prep(const MeshPrepArgs& a) {
   p.input = a.input;
   p.half = a.half;
   p.spacing_given = a.surface_spacing_given || a.surface_spacing_mm.has_value();
+  p.remesh = a.remesh;
   TetrahedraliseOptions& t = p.tet;
   t.surface_spacing = a.surface_spacing_mm ? mm_to_model(*a.surface_spacing_mm) : a.surface_spacing;
   t.interior_spacing = std::max(a.interior_spacing, t.surface_spacing);
@@ -115,7 +117,37 @@ TetMesh mesh_prep_input(const MeshPrepPlan& p, const std::function<void(const st
     with_context(p.input, [&] { tetrahedralise_surface(m.points, F, o, out.V, out.T); });
     return out;
   }
-  if (p.spacing_given) warn("INPUT is a tet mesh, used as is: spacing options are ignored");
+  if (p.remesh) {
+    // Poor input meshes (tiny nodes, slivers, patches finer than the mean
+    // spacing: the public fetal meshes) keep only their shape: the outward
+    // boundary, compacted, meshed again by our graded mesher.
+    const Tris B = boundary_faces(m.cells);
+    std::vector<int> remap(static_cast<std::size_t>(m.points.rows()), -1);
+    Points V(m.points.rows(), 3);
+    int n = 0;
+    Tris F(B.rows(), 3);
+    for (Eigen::Index f = 0; f < B.rows(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        int& r = remap[static_cast<std::size_t>(B(f, k))];
+        if (r < 0) {
+          r = n++;
+          V.row(r) = m.points.row(B(f, k));
+        }
+        F(f, k) = r;
+      }
+    V.conservativeResize(n, 3);
+    with_context(p.input + ": --remesh: its boundary surface", [&] { check_closed_surface(V, F); });
+    const TetrahedraliseOptions o = scale_lengths(topt, largest_half_extent(V));
+    info("remeshing " + p.input + " from its boundary (" + std::to_string(F.rows()) +
+         " triangles of " + std::to_string(m.num_cells()) + " tets), surface spacing " +
+         fmt("%.4g", o.surface_spacing) + " input units");
+    with_context(p.input, [&] { tetrahedralise_surface(V, F, o, out.V, out.T); });
+    return out;
+  }
+  if (p.spacing_given)
+    warn(
+        "INPUT is a tet mesh, used as is: spacing options are ignored (--remesh meshes its "
+        "boundary afresh at them)");
   // Nodes no tet uses (some exported meshes keep them) would float free
   // in the simulation: drop them, keeping the others' order.
   const std::size_t dropped = compact_tet_mesh(m.points, m.cells, out.V, out.T);

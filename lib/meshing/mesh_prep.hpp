@@ -31,6 +31,7 @@ struct MeshPrepArgs {
   std::optional<int> hemispheres;       // 1 or 2; default depends on the source
   std::string midplane_axis = "y";      // input with 2 hemispheres: x, y or z
   double midplane_offset = 0;           // model units
+  bool remesh = false;  // tet mesh INPUT: re-tetrahedralise its boundary at the spacings
 };
 
 enum class MeshSource { DefaultBrain, Surface, TetMesh };
@@ -44,6 +45,7 @@ struct MeshPrepPlan {
                                // interior spacing at least the surface spacing
   PrepareOptions prepare;      // distance, mask, hemispheres and midplane
   bool spacing_given = false;  // a spacing option was given (ignored for tet meshes)
+  bool remesh = false;         // tet mesh input: mesh its boundary surface afresh
 };
 
 // "x", "y", "z" -> 0, 1, 2; UsageError "--midplane-axis must be x, y or z,
@@ -72,7 +74,10 @@ std::size_t compact_tet_mesh(const Points& P, const Cells& C, Points& V, Tets& T
 
 // The tet mesh of the plan: the default brain or a closed surface meshed by
 // tetrahedralise_* (the surface checked first; spacings scaled to its
-// units), or a tet mesh read as is (unused nodes dropped). `info` and
+// units), or a tet mesh read as is (unused nodes dropped), or with
+// plan.remesh its outward boundary surface, checked as a closed surface
+// (an Error names what makes it unusable: open, non-manifold, several
+// components, self-intersecting) and meshed afresh like a closed surface. `info` and
 // `warn` receive the tool's messages. Errors name the input.
 struct TetMesh {
   Points V;  // #V by 3

@@ -143,7 +143,9 @@ TEST(MeshPrepPlan, TetMeshInputIsUsedAsIsWithWarnings) {
   EXPECT_EQ(t.T.rows(), 1);
   EXPECT_TRUE(infos.empty());
   ASSERT_EQ(warns.size(), 2u);
-  EXPECT_EQ(warns[0], "INPUT is a tet mesh, used as is: spacing options are ignored");
+  EXPECT_EQ(warns[0],
+            "INPUT is a tet mesh, used as is: spacing options are ignored (--remesh meshes its "
+            "boundary afresh at them)");
   EXPECT_EQ(warns[1], path + ": dropping 1 nodes used by no tetrahedron");
   std::filesystem::remove_all(dir);
 }
