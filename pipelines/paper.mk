@@ -28,6 +28,8 @@ T      := $(if $(THREADS),--threads $(THREADS))
 # at 1700 every surface holds the start of band 6 (results/paper/README.md).
 SPANGY_OPTS ?= --eigenpairs 1700
 
+# A BRAIN tet mesh is remeshed from its boundary (mesh-prep --remesh; a
+# surface is meshed anyway), so every run has the spacing its folder names.
 # Mesh resolution per thickness: surface spacing a = Hi / CORTEX_ELEMENTS
 # (model units, 1 unit = 59 mm), i.e. CORTEX_ELEMENTS elements across the
 # initial cortex, clamped to [SPACING_MIN, SPACING_MAX]: below SPACING_MIN
@@ -53,7 +55,7 @@ define hi_rules
 $(call run,$(1))/GA$(firstword $(GA))/state.vtu: $(BIN)/mesh-prep $(brain_prereq)
 	@mkdir -p $$(@D)
 	@echo "[paper] Hi $(1): mesh-prep $(BRAIN_LABEL) (surface spacing $(call spacing,$(1)))"
-	@$(call heavy,$(job)-Hi$(1)-mesh-prep,mesh-prep,$(call spacing,$(1))) /usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/mesh-prep $(brain_args) --surface-spacing $(call spacing,$(1)) $(T) $(Q) -o $$@
+	@$(call heavy,$(job)-Hi$(1)-mesh-prep,mesh-prep,$(call spacing,$(1))) /usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/mesh-prep $(brain_args) $(if $(BRAIN),--remesh) --surface-spacing $(call spacing,$(1)) $(T) $(Q) -o $$@
 endef
 
 define grow_rule
