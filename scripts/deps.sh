@@ -18,6 +18,9 @@ pkgs=(
   gnuplot-nox        # charts
   jq                 # pipelines/spangy_accuracy: collecting JSON results into CSV
   python3-meshio     # tests only: proves our VTK files are readable by meshio
+  connectome-workbench # tests only: wb_command opens our GIFTI files (tests/cli/gifti_workbench.sh)
+  python3-nibabel    # tests only: reads our GIFTI, writes FreeSurfer surfaces for our readers
+  python3-vtk9       # tests only: reads our .pvd/.vtu time series (tests/cli/paraview_series.sh)
 )
 missing=()
 for p in "${pkgs[@]}"; do
