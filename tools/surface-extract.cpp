@@ -39,7 +39,10 @@ ToolSpec spec() {
           "SPANGY, volume defined); the zoom stays that of the whole brain.\n\n"
           "Field data written: GA, t, zoom (mm per model unit), bll_mm, bll_model (0 wang, "
           "1 tallinen), area_mm2, volume_ml, long_axis_x/_y/_z, hemisphere (0 both, 1 left, "
-          "2 right), cap_area_mm2; point data state_vertex (-1 for cut vertices).",
+          "2 right), cap_area_mm2; point data state_vertex (-1 for cut vertices). GIFTI outputs "
+          "also carry AnatomicalStructurePrimary (Cortex, CortexLeft or CortexRight), "
+          "AnatomicalStructureSecondary Pial and GeometricType Anatomical; write x.surf.gii for "
+          "Connectome Workbench (geometry only).",
           {kStudy}};
 }
 
@@ -64,7 +67,11 @@ void run() {
   if (!opt.bll_model.empty()) eo.bll_model = parse_bll_model(opt.bll_model);
   eo.hemisphere = parse_hemisphere(opt.hemisphere);
   const State s = read_state(opt.input);
-  const Mesh m = with_context(opt.input, [&] { return extract_surface(s, eo); });
+  Mesh m = with_context(opt.input, [&] { return extract_surface(s, eo); });
+  // For GIFTI (docs/design.md section 3.2): the model's outer boundary is the
+  // pial surface; the primary structure follows from the hemisphere field.
+  m.metadata["AnatomicalStructureSecondary"] = "Pial";
+  m.metadata["GeometricType"] = "Anatomical";
   with_context("writing " + opt.output, [&] { write_mesh(m, opt.output, opt.format); });
   info("GA " + num(s.ga, "%.4f") + ": " + std::to_string(m.num_cells()) + " triangles, zoom " +
        num(m.field("zoom")) + " mm/unit (" + to_string(effective_bll_model(s, eo)) + " BLL " +

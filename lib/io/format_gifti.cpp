@@ -72,6 +72,8 @@ struct GiftiArray {
   std::vector<long long> dims;
   std::vector<double> values;  // row-major
   bool is_integer = false;
+  MetaMap meta;               // MetaData other than Name
+  MetaMap coordinate_system;  // gifti:DataSpace, gifti:TransformedSpace, gifti:MatrixData
 };
 
 std::string trim(std::string_view s) {
@@ -81,6 +83,62 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(b, e - b));
 }
 
+// Character data with the XML entities decoded (the scanner keeps them; a
+// literal "&amp;" inside a CDATA section would be decoded too, which no
+// GIFTI writer we know produces).
+std::string decode_text(std::string_view v) {
+  std::string out;
+  out.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::size_t semi = v[i] == '&' ? v.find(';', i) : std::string_view::npos;
+    if (semi == std::string_view::npos || semi - i > 10) {
+      out += v[i];
+      continue;
+    }
+    const std::string_view ent = v.substr(i + 1, semi - i - 1);
+    unsigned long code = 0;
+    if (ent == "amp")
+      code = '&';
+    else if (ent == "lt")
+      code = '<';
+    else if (ent == "gt")
+      code = '>';
+    else if (ent == "quot")
+      code = '"';
+    else if (ent == "apos")
+      code = '\'';
+    else if (ent.size() > 1 && ent[0] == '#') {
+      const bool hex = ent[1] == 'x' || ent[1] == 'X';
+      const std::string digits(ent.substr(hex ? 2 : 1));
+      char* stop = nullptr;
+      code = digits.empty() ? 0 : std::strtoul(digits.c_str(), &stop, hex ? 16 : 10);
+      if (!stop || *stop || code > 0x10FFFF) code = 0;
+    }
+    if (code == 0) {
+      out += v[i];
+      continue;
+    }
+    // UTF-8 encoding of the code point.
+    if (code < 0x80) {
+      out += static_cast<char>(code);
+    } else if (code < 0x800) {
+      out += static_cast<char>(0xC0 | (code >> 6));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else if (code < 0x10000) {
+      out += static_cast<char>(0xE0 | (code >> 12));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else {
+      out += static_cast<char>(0xF0 | (code >> 18));
+      out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    }
+    i = semi;
+  }
+  return out;
+}
+
 // Name/Value pairs of a <MetaData> element.
 std::vector<std::pair<std::string, std::string>> metadata(const XmlNode* md) {
   std::vector<std::pair<std::string, std::string>> out;
@@ -88,17 +146,52 @@ std::vector<std::pair<std::string, std::string>> metadata(const XmlNode* md) {
   for (const XmlNode* e : md->children_named("MD")) {
     const XmlNode* n = e->child("Name");
     const XmlNode* v = e->child("Value");
-    if (n) out.emplace_back(trim(n->text), v ? trim(v->text) : std::string());
+    if (n) out.emplace_back(decode_text(trim(n->text)), v ? decode_text(trim(v->text)) : "");
   }
   return out;
+}
+
+// The numbers of a whitespace-separated list; false if any token is not a
+// finite number or the list is empty.
+bool numbers(std::string_view text, std::vector<double>& out) {
+  TextTokens tok(text);
+  out.clear();
+  for (std::string_view s = tok.next(); !s.empty(); s = tok.next()) {
+    double x;
+    if (!parse_double(s, x) || !std::isfinite(x)) return false;
+    out.push_back(x);
+  }
+  return !out.empty();
 }
 
 GiftiArray decode(const XmlNode& da) {
   GiftiArray a;
   const std::string* intent = da.attribute("Intent");
   a.intent = intent ? *intent : "NIFTI_INTENT_NONE";
-  for (const auto& [k, v] : metadata(da.child("MetaData")))
-    if (k == "Name") a.name = v;
+  for (const auto& [k, v] : metadata(da.child("MetaData"))) {
+    if (k == "Name")
+      a.name = v;
+    else if (!k.empty())
+      a.meta[k] = v;
+  }
+  if (const XmlNode* cs = da.child("CoordinateSystemTransformMatrix")) {
+    const XmlNode* ds = cs->child("DataSpace");
+    const XmlNode* ts = cs->child("TransformedSpace");
+    const XmlNode* md = cs->child("MatrixData");
+    if (ds) a.coordinate_system["gifti:DataSpace"] = decode_text(trim(ds->text));
+    if (ts) a.coordinate_system["gifti:TransformedSpace"] = decode_text(trim(ts->text));
+    std::vector<double> mat;
+    if (md) {
+      if (!numbers(md->text, mat) || mat.size() != 16)
+        throw Error("CoordinateSystemTransformMatrix: MatrixData is not 16 numbers");
+      std::string text;
+      for (std::size_t i = 0; i < mat.size(); ++i) {
+        if (i) text += ' ';
+        append_number(text, mat[i]);
+      }
+      a.coordinate_system["gifti:MatrixData"] = text;
+    }
+  }
   const std::string& dtype = da.required("DataType");
   const NiftiType* t = nullptr;
   for (const auto& c : kTypes)
@@ -220,6 +313,9 @@ Mesh read(const std::string& bytes, const std::string&) {
   const long long nv = pts->dims[0], nf = tri->dims[0];
   m.points.resize(nv, 3);
   std::copy(pts->values.begin(), pts->values.end(), m.points.data());
+  for (std::size_t i = 0; i < pts->values.size(); ++i)
+    if (!std::isfinite(pts->values[i]))
+      throw Error("vertex " + std::to_string(i / 3) + " has a non-finite coordinate");
   m.cells.resize(nf, 3);
   for (std::size_t i = 0; i < tri->values.size(); ++i) {
     double v = tri->values[i];
@@ -236,25 +332,49 @@ Mesh read(const std::string& bytes, const std::string&) {
       std::transform(name.begin(), name.end(), name.begin(),
                      [](unsigned char c) { return std::tolower(c); });
     }
+    for (std::size_t i = 0; i < a.values.size(); ++i)
+      if (!std::isfinite(a.values[i]))
+        throw Error("point array '" + name + "' has a non-finite value at vertex " +
+                    std::to_string(i / static_cast<std::size_t>(cols(a))));
     std::string unique = name;
     for (int k = 2; m.point_data.count(unique); ++k) unique = name + "_" + std::to_string(k);
     m.point_data[unique] = DataArray{static_cast<int>(cols(a)), a.values,
                                      a.is_integer ? ScalarType::Int32 : ScalarType::Float64};
+    if (!a.meta.empty()) m.point_metadata[unique] = a.meta;
   }
   for (const auto& [k, v] : metadata(root.child("MetaData"))) {
-    TextTokens tok(v);
+    if (k.empty()) continue;
     std::vector<double> vals;
-    bool numeric = true;
-    for (std::string_view s = tok.next(); !s.empty(); s = tok.next()) {
-      double x;
-      if (!parse_double(s, x) || !std::isfinite(x)) {
-        numeric = false;
-        break;
-      }
-      vals.push_back(x);
-    }
-    if (numeric && !vals.empty() && !k.empty())
+    if (numbers(v, vals))
       m.field_data[k] = DataArray{1, std::move(vals), ScalarType::Float64};
+    else
+      m.metadata[k] = v;
+  }
+  // Workbench and FreeSurfer keep the structure on the POINTSET array: it
+  // joins the file-level entries (which win when both are present).
+  for (const auto& [k, v] : pts->meta)
+    if (!m.metadata.count(k) && !m.field_data.count(k)) m.metadata[k] = v;
+  for (const auto& [k, v] : pts->coordinate_system) m.metadata[k] = v;
+  if (const XmlNode* table = root.child("LabelTable")) {
+    for (const XmlNode* l : table->children_named("Label")) {
+      const std::string* key = l->attribute("Key");
+      if (!key) key = l->attribute("Index");  // GIFTI 1.0 drafts
+      long long k;
+      if (!key || !parse_integer(*key, k) || k < std::numeric_limits<int>::min() ||
+          k > std::numeric_limits<int>::max())
+        throw Error("LabelTable: <Label> (line " + std::to_string(l->line) +
+                    ") lacks an integer Key");
+      Label lab;
+      lab.name = decode_text(trim(l->text));
+      double* channels[4] = {&lab.red, &lab.green, &lab.blue, &lab.alpha};
+      const char* names[4] = {"Red", "Green", "Blue", "Alpha"};
+      for (int c = 0; c < 4; ++c)
+        if (const std::string* a = l->attribute(names[c]))
+          if (!parse_double(*a, *channels[c]) || !(*channels[c] >= 0 && *channels[c] <= 1))
+            throw Error("LabelTable: label " + std::to_string(k) + " has " + names[c] + " '" + *a +
+                        "', expected a number in [0, 1]");
+      m.labels[static_cast<int>(k)] = lab;
+    }
   }
   return m;
 }
@@ -276,8 +396,106 @@ std::string xml_escape(const std::string& s) {
   return o;
 }
 
+// What one file holds (docs/design.md section 3.2): everything (.gii), the
+// geometry (.surf.gii), scalar measures (.shape.gii) or labels (.label.gii).
+enum class Part { All, Geometry, Shape, Label };
+
+// The structure entries Workbench looks for on the POINTSET array and on
+// metric and label files: the mesh's own metadata, else the primary
+// structure from the hemisphere field (surface-extract: 0 both, 1 left,
+// 2 right).
+MetaMap structure_of(const Mesh& m) {
+  MetaMap s;
+  for (const char* k :
+       {"AnatomicalStructurePrimary", "AnatomicalStructureSecondary", "GeometricType"}) {
+    auto it = m.metadata.find(k);
+    if (it != m.metadata.end()) s[k] = it->second;
+  }
+  if (!s.count("AnatomicalStructurePrimary")) {
+    const double h = m.field_or("hemisphere", -1);
+    if (h == 0) s["AnatomicalStructurePrimary"] = "Cortex";
+    if (h == 1) s["AnatomicalStructurePrimary"] = "CortexLeft";
+    if (h == 2) s["AnatomicalStructurePrimary"] = "CortexRight";
+  }
+  return s;
+}
+
+void append_metadata(std::string& out, const MetaMap& md, const char* indent,
+                     const std::string& name = "") {
+  const std::string in = indent;
+  if (md.empty() && name.empty()) {
+    out += in + "<MetaData/>\n";
+    return;
+  }
+  out += in + "<MetaData>\n";
+  auto entry = [&](const std::string& k, const std::string& v) {
+    out += in + "  <MD>\n" + in + "    <Name>" + xml_escape(k) + "</Name>\n" + in + "    <Value>" +
+           xml_escape(v) + "</Value>\n" + in + "  </MD>\n";
+  };
+  if (!name.empty()) entry("Name", name);
+  for (const auto& [k, v] : md)
+    if (name.empty() || k != "Name") entry(k, v);
+  out += in + "</MetaData>\n";
+}
+
+// File-level entries: field data as numbers, then the text metadata (the
+// coordinate system excluded: it has its own element), the structure added
+// when derived from the hemisphere. A key held both as a number and as text
+// is written once, as the number.
+MetaMap file_metadata(const Mesh& m) {
+  MetaMap md;
+  for (const auto& [k, a] : m.field_data) {
+    std::string v;
+    for (std::size_t i = 0; i < a.values.size(); ++i) {
+      if (i) v += ' ';
+      append_number(v, a.values[i]);
+    }
+    md[k] = v;
+  }
+  for (const auto& [k, v] : m.metadata)
+    if (k.rfind("gifti:", 0) != 0 && !md.count(k)) md[k] = v;
+  for (const auto& [k, v] : structure_of(m))
+    if (!md.count(k)) md[k] = v;
+  return md;
+}
+
+const char* const kXforms[] = {"NIFTI_XFORM_UNKNOWN", "NIFTI_XFORM_SCANNER_ANAT",
+                               "NIFTI_XFORM_ALIGNED_ANAT", "NIFTI_XFORM_TALAIRACH",
+                               "NIFTI_XFORM_MNI_152"};
+
+std::string coordinate_system(const Mesh& m) {
+  auto get = [&](const char* key, const char* fallback) {
+    auto it = m.metadata.find(key);
+    return it == m.metadata.end() ? std::string(fallback) : it->second;
+  };
+  const std::string ds = get("gifti:DataSpace", "NIFTI_XFORM_UNKNOWN");
+  const std::string ts = get("gifti:TransformedSpace", "NIFTI_XFORM_UNKNOWN");
+  for (const std::string* space : {&ds, &ts})
+    if (std::find_if(std::begin(kXforms), std::end(kXforms),
+                     [&](const char* x) { return *space == x; }) == std::end(kXforms))
+      throw Error("coordinate space '" + *space + "' is not a NIFTI_XFORM_* code");
+  const std::string mat = get("gifti:MatrixData", "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1");
+  std::vector<double> v;
+  if (!numbers(mat, v) || v.size() != 16)
+    throw Error("gifti:MatrixData '" + mat.substr(0, 60) + "' is not 16 finite numbers");
+  // Four rows of four, as Workbench and nibabel write it: nibabel reads the
+  // text with numpy.loadtxt, which makes one line a flat 16-vector, not 4x4.
+  std::string rows;
+  for (int r = 0; r < 4; ++r) {
+    rows += "\n        ";
+    for (int c = 0; c < 4; ++c) {
+      if (c) rows += ' ';
+      append_number(rows, v[static_cast<std::size_t>(r * 4 + c)]);
+    }
+  }
+  return "    <CoordinateSystemTransformMatrix>\n      <DataSpace>" + ds +
+         "</DataSpace>\n      <TransformedSpace>" + ts + "</TransformedSpace>\n      <MatrixData>" +
+         rows + "\n      </MatrixData>\n    </CoordinateSystemTransformMatrix>\n";
+}
+
 void append_array(std::string& out, const char* intent, const char* dtype, long long d0,
-                  long long d1, const std::string& name, const void* data, std::size_t nbytes) {
+                  long long d1, const std::string& name, const MetaMap& meta,
+                  const std::string& transform, const void* data, std::size_t nbytes) {
   out += "  <DataArray Intent=\"";
   out += intent;
   out += "\" DataType=\"";
@@ -289,19 +507,8 @@ void append_array(std::string& out, const char* intent, const char* dtype, long 
   out +=
       " Encoding=\"Base64Binary\" Endian=\"LittleEndian\" ExternalFileName=\"\" "
       "ExternalFileOffset=\"\">\n";
-  if (name.empty()) {
-    out += "    <MetaData/>\n";
-  } else {
-    out += "    <MetaData>\n      <MD>\n        <Name>Name</Name>\n        <Value>" +
-           xml_escape(name) + "</Value>\n      </MD>\n    </MetaData>\n";
-  }
-  if (std::strcmp(intent, "NIFTI_INTENT_POINTSET") == 0)
-    out +=
-        "    <CoordinateSystemTransformMatrix>\n"
-        "      <DataSpace>NIFTI_XFORM_UNKNOWN</DataSpace>\n"
-        "      <TransformedSpace>NIFTI_XFORM_UNKNOWN</TransformedSpace>\n"
-        "      <MatrixData>1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1</MatrixData>\n"
-        "    </CoordinateSystemTransformMatrix>\n";
+  append_metadata(out, meta, "    ", name);
+  out += transform;
   out += "    <Data>" + base64_encode(data, nbytes) + "</Data>\n  </DataArray>\n";
 }
 
@@ -315,56 +522,138 @@ std::vector<float> to_float32(const double* v, std::size_t n, const std::string&
   return f;
 }
 
-void write(const Mesh& m, std::ostream& os) {
+std::vector<std::int32_t> to_int32(const DataArray& a, const std::string& name) {
+  std::vector<std::int32_t> v(a.values.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!(a.values[i] >= std::numeric_limits<std::int32_t>::min() &&
+          a.values[i] <= std::numeric_limits<std::int32_t>::max()))
+      throw Error("point array '" + name + "' is Int32 but holds " + format_number(a.values[i]));
+    v[i] = static_cast<std::int32_t>(a.values[i]);
+  }
+  return v;
+}
+
+// A colour per label value that does not depend on which other values
+// occur: hue stepped by the golden ratio, channels to 3 decimals.
+Label default_label(const std::string& prefix, int key) {
+  double h = std::fmod(0.5 + key * 0.6180339887498949, 1.0);
+  if (h < 0) h += 1;
+  const double s = 0.7, v = 0.9;
+  const int sector = static_cast<int>(h * 6) % 6;
+  const double f = h * 6 - std::floor(h * 6);
+  const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  const double rgb[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
+  auto r3 = [](double x) { return std::round(x * 1000) / 1000; };
+  return Label{prefix + "_" + std::to_string(key), r3(rgb[sector][0]), r3(rgb[sector][1]),
+               r3(rgb[sector][2]), 1.0};
+}
+
+// The table of a .label.gii: the mesh's labels, plus a default entry for
+// every value of a label array that has none (named <array>_<value> when
+// there is one label array, label_<value> otherwise).
+std::map<int, Label> label_table(const Mesh& m, const std::vector<std::string>& arrays) {
+  std::map<int, Label> table = m.labels;
+  const std::string prefix = arrays.size() == 1 ? arrays[0] : "label";
+  for (const auto& name : arrays)
+    for (double v : m.point_data.at(name).values) {
+      const int k = static_cast<int>(v);
+      if (!table.count(k)) table[k] = default_label(prefix, k);
+    }
+  return table;
+}
+
+void append_label_table(std::string& out, const std::map<int, Label>& table) {
+  if (table.empty()) {
+    out += "  <LabelTable/>\n";
+    return;
+  }
+  out += "  <LabelTable>\n";
+  for (const auto& [k, l] : table) {
+    for (double c : {l.red, l.green, l.blue, l.alpha})
+      if (!(c >= 0 && c <= 1))
+        throw Error("label " + std::to_string(k) + " ('" + l.name + "') has a colour channel " +
+                    format_number(c) + " outside [0, 1]");
+    out += "    <Label Key=\"" + std::to_string(k) + "\" Red=\"" + format_number(l.red) +
+           "\" Green=\"" + format_number(l.green) + "\" Blue=\"" + format_number(l.blue) +
+           "\" Alpha=\"" + format_number(l.alpha) + "\">" + xml_escape(l.name) + "</Label>\n";
+  }
+  out += "  </LabelTable>\n";
+}
+
+const MetaMap& meta_of(const Mesh& m, const std::string& name) {
+  static const MetaMap none;
+  auto it = m.point_metadata.find(name);
+  return it == m.point_metadata.end() ? none : it->second;
+}
+
+std::string document(const Mesh& m, Part part) {
   validate(m);
   if (!m.is_surface() && m.num_cells() > 0) throw Error("GIFTI holds triangle surfaces only");
+  // Which point arrays go into this file, in name order.
+  std::vector<std::string> arrays;
+  const char* what = part == Part::Shape ? ".shape.gii" : ".label.gii";
+  for (const auto& [name, a] : m.point_data) {
+    if (part == Part::Geometry) break;
+    if (part == Part::Label && a.type != ScalarType::Int32) continue;
+    if (part != Part::All && a.components != 1)
+      throw Error(std::string(what) + " holds one value per vertex; point array '" + name +
+                  "' has " + std::to_string(a.components) + " components");
+    arrays.push_back(name);
+  }
+  if ((part == Part::Shape || part == Part::Label) && arrays.empty())
+    throw Error(std::string(what) + " needs " +
+                (part == Part::Label ? "an Int32 point array (labels)" : "a point array") +
+                "; this mesh has none");
+  const bool geometry = part == Part::All || part == Part::Geometry;
   std::string out =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<!DOCTYPE GIFTI SYSTEM \"http://www.nitrc.org/frs/download.php/115/gifti.dtd\">\n";
-  out += "<GIFTI Version=\"1.0\" NumberOfDataArrays=\"" + std::to_string(2 + m.point_data.size()) +
-         "\">\n";
-  if (m.field_data.empty()) {
+  out += "<GIFTI Version=\"1.0\" NumberOfDataArrays=\"" +
+         std::to_string((geometry ? 2 : 0) + arrays.size()) + "\">\n";
+  const MetaMap file_md = file_metadata(m);
+  if (file_md.empty())
     out += "  <MetaData/>\n";
-  } else {
-    out += "  <MetaData>\n";
-    for (const auto& [k, a] : m.field_data) {
-      std::string v;
-      for (std::size_t i = 0; i < a.values.size(); ++i) {
-        if (i) v += ' ';
-        append_number(v, a.values[i]);
-      }
-      out += "    <MD>\n      <Name>" + xml_escape(k) + "</Name>\n      <Value>" + v +
-             "</Value>\n    </MD>\n";
-    }
-    out += "  </MetaData>\n";
+  else
+    append_metadata(out, file_md, "  ");
+  append_label_table(out, part == Part::Label ? label_table(m, arrays)
+                          : part == Part::All ? m.labels
+                                              : std::map<int, Label>{});
+  if (geometry) {
+    auto p = to_float32(m.points.data(), static_cast<std::size_t>(m.points.size()), "points");
+    append_array(out, "NIFTI_INTENT_POINTSET", "NIFTI_TYPE_FLOAT32", m.num_points(), 3, "",
+                 structure_of(m), coordinate_system(m), p.data(), p.size() * 4);
+    std::vector<std::int32_t> t(m.cells.data(), m.cells.data() + m.cells.size());
+    append_array(out, "NIFTI_INTENT_TRIANGLE", "NIFTI_TYPE_INT32", m.num_cells(), 3, "", {}, "",
+                 t.data(), t.size() * 4);
   }
-  out += "  <LabelTable/>\n";
-  auto p = to_float32(m.points.data(), static_cast<std::size_t>(m.points.size()), "points");
-  append_array(out, "NIFTI_INTENT_POINTSET", "NIFTI_TYPE_FLOAT32", m.num_points(), 3, "", p.data(),
-               p.size() * 4);
-  std::vector<std::int32_t> t(m.cells.data(), m.cells.data() + m.cells.size());
-  append_array(out, "NIFTI_INTENT_TRIANGLE", "NIFTI_TYPE_INT32", m.num_cells(), 3, "", t.data(),
-               t.size() * 4);
-  for (const auto& [name, a] : m.point_data) {
-    const char* intent = a.components == 1 ? "NIFTI_INTENT_SHAPE" : "NIFTI_INTENT_VECTOR";
+  for (const auto& name : arrays) {
+    const DataArray& a = m.point_data.at(name);
+    const long long n = static_cast<long long>(a.tuples());
+    // In a plain .gii, Int32 arrays are labels when the mesh has a label
+    // table (as read from a label file), else plain integers.
+    const char* intent = part == Part::Label           ? "NIFTI_INTENT_LABEL"
+                         : part == Part::Shape         ? "NIFTI_INTENT_SHAPE"
+                         : a.components != 1           ? "NIFTI_INTENT_VECTOR"
+                         : a.type != ScalarType::Int32 ? "NIFTI_INTENT_SHAPE"
+                         : m.labels.empty()            ? "NIFTI_INTENT_NONE"
+                                                       : "NIFTI_INTENT_LABEL";
     if (a.type == ScalarType::Int32) {
-      std::vector<std::int32_t> v(a.values.size());
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        if (!(a.values[i] >= std::numeric_limits<std::int32_t>::min() &&
-              a.values[i] <= std::numeric_limits<std::int32_t>::max()))
-          throw Error("point array '" + name + "' is Int32 but holds " +
-                      format_number(a.values[i]));
-        v[i] = static_cast<std::int32_t>(a.values[i]);
-      }
-      append_array(out, a.components == 1 ? "NIFTI_INTENT_NONE" : intent, "NIFTI_TYPE_INT32",
-                   static_cast<long long>(a.tuples()), a.components, name, v.data(), v.size() * 4);
+      auto v = to_int32(a, name);
+      append_array(out, intent, "NIFTI_TYPE_INT32", n, a.components, name, meta_of(m, name), "",
+                   v.data(), v.size() * 4);
     } else {
       auto v = to_float32(a.values.data(), a.values.size(), "point array '" + name + "'");
-      append_array(out, intent, "NIFTI_TYPE_FLOAT32", static_cast<long long>(a.tuples()),
-                   a.components, name, v.data(), v.size() * 4);
+      append_array(out, intent, "NIFTI_TYPE_FLOAT32", n, a.components, name, meta_of(m, name), "",
+                   v.data(), v.size() * 4);
     }
   }
   out += "</GIFTI>\n";
+  return out;
+}
+
+template <Part P>
+void write(const Mesh& m, std::ostream& os) {
+  const std::string out = document(m, P);
   os.write(out.data(), static_cast<std::streamsize>(out.size()));
 }
 
@@ -375,7 +664,22 @@ bool sniff(std::string_view head) {
 }  // namespace
 
 const MeshFormat& gifti_format() {
-  static const MeshFormat f{"gii", {".gii"}, false, false, sniff, read, write};
+  static const MeshFormat f{"gii", {".gii"}, false, false, sniff, read, write<Part::All>};
+  return f;
+}
+const MeshFormat& gifti_surface_format() {
+  static const MeshFormat f{"surf.gii", {".surf.gii"},        false, false, sniff,
+                            read,       write<Part::Geometry>};
+  return f;
+}
+const MeshFormat& gifti_shape_format() {
+  static const MeshFormat f{"shape.gii", {".shape.gii"},    false, false, sniff,
+                            read,        write<Part::Shape>};
+  return f;
+}
+const MeshFormat& gifti_label_format() {
+  static const MeshFormat f{"label.gii", {".label.gii"},    false, false, sniff,
+                            read,        write<Part::Label>};
   return f;
 }
 

@@ -12,11 +12,20 @@ namespace foldkit {
 
 const std::vector<const MeshFormat*>& mesh_formats() {
   // Sniffing order: the most specific signatures first.
-  static const std::vector<const MeshFormat*> all = {&vtu_format(), &gifti_format(),
-                                                     &vtk_format(), &off_format(),
-                                                     &stl_format(), &netgen_format()};
+  static const std::vector<const MeshFormat*> all = {
+      &vtu_format(), &gifti_format(), &freesurfer_format(), &vtk_format(),
+      &off_format(), &stl_format(),   &netgen_format()};
   return all;
 }
+
+namespace {
+// Formats chosen by a double extension, looked at before the last one.
+const std::vector<const MeshFormat*>& part_formats() {
+  static const std::vector<const MeshFormat*> all = {&gifti_surface_format(), &gifti_shape_format(),
+                                                     &gifti_label_format()};
+  return all;
+}
+}  // namespace
 
 namespace {
 std::string extension_of(const std::string& path) {
@@ -32,11 +41,32 @@ std::string known_extensions() {
   std::string s;
   for (const auto* f : mesh_formats())
     for (const auto& e : f->extensions) s += (s.empty() ? "" : " ") + e;
+  for (const auto* f : part_formats())
+    for (const auto& e : f->extensions) s += " " + e;
   return s;
+}
+std::string lowercase(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+// The part format whose double extension ends the path, if any.
+const MeshFormat* part_format_for(const std::string& path) {
+  const std::string p = lowercase(path);
+  for (const auto* f : part_formats())
+    for (const auto& e : f->extensions)
+      if (p.size() > e.size() && p.compare(p.size() - e.size(), e.size(), e) == 0 &&
+          p[p.size() - e.size() - 1] != '/')
+        return f;
+  return nullptr;
 }
 }  // namespace
 
 const MeshFormat* find_format(const std::string& key) {
+  for (const auto* f : part_formats()) {
+    if (f->name == key) return f;
+    for (const auto& e : f->extensions)
+      if (e == key) return f;
+  }
   for (const auto* f : mesh_formats()) {
     if (f->name == key) return f;
     for (const auto& e : f->extensions)
@@ -46,6 +76,7 @@ const MeshFormat* find_format(const std::string& key) {
 }
 
 const MeshFormat& format_for_path(const std::string& path) {
+  if (const MeshFormat* part = part_format_for(path)) return *part;
   const MeshFormat* f = find_format(extension_of(path));
   if (!f)
     throw Error("'" + path + "': unknown file extension '" + extension_of(path) +
@@ -65,8 +96,12 @@ Mesh read_mesh_as_stored(const std::string& path) {
           break;
         }
       if (!fmt) throw Error("cannot recognise the format of the data on stdin");
-    } else {
+    } else if (part_format_for(path) || find_format(extension_of(path))) {
       fmt = &format_for_path(path);
+    } else if (freesurfer_format().sniff(bytes)) {
+      fmt = &freesurfer_format();  // lh.white, lh.pial: no extension of their own
+    } else {
+      fmt = &format_for_path(path);  // the unknown-extension error
     }
     if (bytes.empty()) throw Error("file is empty");
     return fmt->read(bytes, path == "-" ? "stdin" : path);

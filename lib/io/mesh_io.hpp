@@ -3,7 +3,11 @@
 //
 // Formats: .vtu (VTK XML, binary base64 + zlib, UInt64 headers; ASCII read),
 // .vtk (legacy ASCII/binary, UNSTRUCTURED_GRID and POLYDATA), .gii (GIFTI
-// surfaces), .mesh (Netgen/Tallinen text), .stl (ASCII/binary), .off.
+// surfaces; .surf.gii, .shape.gii and .label.gii write one part each, as
+// Workbench wants them), .mesh (Netgen/Tallinen text), .stl (ASCII/binary),
+// .off, and FreeSurfer binary surfaces (lh.white, ...: read when a file's
+// extension is unknown and its magic bytes match; written with --format
+// freesurfer).
 #pragma once
 #include <istream>
 #include <ostream>

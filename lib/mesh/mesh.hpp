@@ -40,10 +40,30 @@ struct DataArray {
 // Sorted by name, so writers emit arrays in a deterministic order.
 using DataMap = std::map<std::string, DataArray>;
 
+// Text metadata (GIFTI MetaData Name/Value pairs), sorted by name.
+using MetaMap = std::map<std::string, std::string>;
+
+// One entry of a label table (GIFTI LabelTable): the name of an integer
+// label value and its colour, each channel in [0, 1].
+struct Label {
+  std::string name;
+  double red = 1, green = 1, blue = 1, alpha = 1;
+};
+
 struct Mesh {
   Points points;
   Cells cells;  // #C by 3 (triangles) or #C by 4 (tets)
   DataMap point_data, cell_data, field_data;
+  // Text metadata and label tables, held for GIFTI (docs/design.md section 3);
+  // every other format ignores them. metadata: file-level entries that are
+  // not numbers (numbers go to field_data), e.g. AnatomicalStructurePrimary;
+  // keys starting "gifti:" hold the coordinate system of the geometry
+  // (gifti:DataSpace, gifti:TransformedSpace, gifti:MatrixData = 16 numbers,
+  // row-major). point_metadata[array]: that point array's entries other than
+  // its Name. labels: label value -> name and colour, for Int32 label arrays.
+  MetaMap metadata;
+  std::map<std::string, MetaMap> point_metadata;
+  std::map<int, Label> labels;
 
   bool is_tet() const { return cells.cols() == 4; }
   bool is_surface() const { return cells.cols() == 3; }
