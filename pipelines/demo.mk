@@ -27,7 +27,7 @@ GIS      := $(GA:%=$(W)/gi-GA%.json)
 SPECTRA  := $(GA:%=$(W)/spangy-GA%.json)
 PNGS     := $(PICTURES:%=$(R)/surface-GA%.png)
 
-all: $(R)/table.md $(R)/volume_fit.json $(PNGS)
+all: $(R)/table.md $(R)/volume_fit.json $(PNGS) $(R)/series.pvd
 	@cat $(R)/table.txt
 
 $(W)/state-GA$(firstword $(GA)).vtu: $(BIN)/mesh-prep
@@ -61,6 +61,12 @@ $(R)/volume_fit.json: $(SURFACES) $(BIN)/volume-fit
 	@mkdir -p $(@D)
 	@echo "[demo] volume-fit"
 	@$(BIN)/volume-fit $(SURFACES) --chart $(R)/volume.png $(Q) -o $@
+
+# ParaView time series over GA (open it in ParaView and press play); file=
+# paths are relative to $(R), so the collection follows the surfaces in $(W).
+$(R)/series.pvd: $(SURFACES) $(BIN)/series
+	@mkdir -p $(@D)
+	@$(BIN)/series $(SURFACES) $(Q) -o $@
 
 $(R)/table.md: $(SURFACES) $(GIS) $(SPECTRA) $(BIN)/study-table
 	@mkdir -p $(@D)

@@ -6,7 +6,11 @@
 // concatenated compressed blocks are two base64 streams, as VTK writes them.
 // Points Float64; connectivity and offsets Int64; types UInt8 (10 tetra, 5
 // triangle). Point/cell/field arrays Float64, or Int32 when DataArray::type
-// says so. No timestamps, so the bytes depend on the mesh only.
+// says so. No timestamps, so the bytes depend on the mesh only. A mesh with a
+// scalar GA field gets a Float64 field array TimeValue = GA as well, the
+// array ParaView takes as the time of a data set (so a series of surfaces
+// plays over gestational age); the reader drops a TimeValue equal to GA, so
+// it never reaches other formats or comparisons.
 //
 // Reader: inline binary (compressed or not, UInt32 or UInt64 headers, either
 // byte order), ascii, and appended data (raw or base64). One Piece; cells all
@@ -122,8 +126,12 @@ void write(const Mesh& m, std::ostream& os) {
       "header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n"
       "  <UnstructuredGrid>\n";
   if (!m.field_data.empty()) {
+    DataMap fields = m.field_data;
+    auto ga = fields.find("GA");
+    if (ga != fields.end() && ga->second.values.size() == 1 && !fields.count("TimeValue"))
+      fields["TimeValue"] = DataArray::scalar(ga->second.values[0]);
     out += "    <FieldData>\n";
-    for (const auto& [name, a] : m.field_data) append_mesh_array(out, "      ", name, a, true);
+    for (const auto& [name, a] : fields) append_mesh_array(out, "      ", name, a, true);
     out += "    </FieldData>\n";
   }
   out += "    <Piece NumberOfPoints=\"" + std::to_string(m.num_points()) + "\" NumberOfCells=\"" +
@@ -460,6 +468,11 @@ Mesh read(const std::string& bytes, const std::string& /*source*/) {
         }
         m.field_data[name] = DataArray{d.components, std::move(d.values), d.type};
       }
+      // TimeValue written from GA is derived (see the writer).
+      auto tv = m.field_data.find("TimeValue"), ga = m.field_data.find("GA");
+      if (tv != m.field_data.end() && ga != m.field_data.end() && tv->second.values.size() == 1 &&
+          tv->second.values == ga->second.values)
+        m.field_data.erase(tv);
     }
     auto pieces = grid->children_named("Piece");
     if (pieces.empty()) throw Error("no <Piece> element");
