@@ -32,7 +32,7 @@ GIS      := $(GA:%=$(W)/gi-GA%.json)
 SPECTRA  := $(GA:%=$(W)/spangy-GA%.json)
 PNGS     := $(PICTURES:%=$(R)/surface-GA%.png)
 
-all: $(R)/table.md $(R)/volume_fit.json $(PNGS) $(R)/brain.txt
+all: $(R)/table.md $(R)/volume_fit.json $(PNGS) $(R)/brain.txt $(R)/series.pvd
 	@cat $(R)/table.txt
 
 $(R)/brain.txt: $(brain_prereq)
@@ -70,6 +70,12 @@ $(R)/volume_fit.json: $(SURFACES) $(BIN)/volume-fit
 	@mkdir -p $(@D)
 	@echo "[demo] volume-fit"
 	@$(BIN)/volume-fit $(SURFACES) --chart $(R)/volume.png $(Q) -o $@
+
+# ParaView time series over GA (open it in ParaView and press play); file=
+# paths are relative to $(R), so the collection follows the surfaces in $(W).
+$(R)/series.pvd: $(SURFACES) $(BIN)/series
+	@mkdir -p $(@D)
+	@$(BIN)/series $(SURFACES) $(Q) -o $@
 
 $(R)/table.md: $(SURFACES) $(GIS) $(SPECTRA) $(BIN)/study-table
 	@mkdir -p $(@D)

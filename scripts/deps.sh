@@ -20,6 +20,9 @@ pkgs=(
   python3-meshio     # tests only: proves our VTK files are readable by meshio
   slurm-wlm slurmctld slurmd  # tests only: a one-node Slurm for tests/cli/slurm_paper.sh
   munge              # Slurm's authentication daemon (started by that test, in its temp dir)
+  connectome-workbench # tests only: wb_command opens our GIFTI files (tests/cli/gifti_workbench.sh)
+  python3-nibabel    # tests only: reads our GIFTI, writes FreeSurfer surfaces for our readers
+  python3-vtk9       # tests only: reads our .pvd/.vtu time series (tests/cli/paraview_series.sh)
 )
 missing=()
 for p in "${pkgs[@]}"; do

@@ -44,7 +44,10 @@ ToolSpec spec() {
           "--frame subject writes the positions in the input mesh's own coordinates and units "
           "(the inverse of mesh-prep's normalisation, input = cog + maxd x), so the GA-22 "
           "surface overlays the MRI it came from and later states show the model's growth in "
-          "that frame; the fields (area_mm2, volume_ml, zoom) stay those of the mm surface.",
+          "that frame; the fields (area_mm2, volume_ml, zoom) stay those of the mm surface. GIFTI "
+          "outputs also carry AnatomicalStructurePrimary (Cortex, CortexLeft or CortexRight), "
+          "AnatomicalStructureSecondary Pial and GeometricType Anatomical; write x.surf.gii for "
+          "Connectome Workbench (geometry only).",
           {kStudy}};
 }
 
@@ -75,7 +78,11 @@ void run() {
   eo.hemisphere = parse_hemisphere(opt.hemisphere);
   eo.frame = parse_frame(opt.frame);
   const State s = read_state(opt.input);
-  const Mesh m = with_context(opt.input, [&] { return extract_surface(s, eo); });
+  Mesh m = with_context(opt.input, [&] { return extract_surface(s, eo); });
+  // For GIFTI (docs/design.md section 3.2): the model's outer boundary is the
+  // pial surface; the primary structure follows from the hemisphere field.
+  m.metadata["AnatomicalStructureSecondary"] = "Pial";
+  m.metadata["GeometricType"] = "Anatomical";
   with_context("writing " + opt.output, [&] { write_mesh(m, opt.output, opt.format); });
   info("GA " + num(s.ga, "%.4f") + ": " + std::to_string(m.num_cells()) + " triangles, zoom " +
        num(m.field("zoom")) + " mm/unit (" + to_string(effective_bll_model(s, eo)) + " BLL " +
