@@ -56,8 +56,8 @@ $(BUILD)/%.o: %.cpp
 # Tests and benchmarks reach their fixtures as "support/...".
 $(BUILD)/tests/%.o: override CPPFLAGS += -Itests
 
-# spangy's shift-invert solves: CHOLMOD's supernodal LDL^T is 2.5x faster per
-# solve than Eigen's simplicial one on a 41k-vertex cortex (lib/spectral/sparse_ldlt.cpp).
+# spangy's shift-invert solves: CHOLMOD's simplicial LDL^T solves about twice as
+# fast as Eigen's SimplicialLDLT on a 41k-vertex cortex (lib/spectral/sparse_ldlt.hpp).
 $(BUILD)/lib/spectral/sparse_ldlt.o: override CPPFLAGS += -DFOLDKIT_CHOLMOD=1
 
 # GCC 12 false positives at -O3: -Wrestrict on std::string concatenation

@@ -1,7 +1,7 @@
 // grow benchmarks: ns per tet-step of the elastic force evaluation alone and
 // of a whole step (forces + contact + midplane + integration), on the default
 // brain at two resolutions and on the public meshes sphere5.mesh and
-// brain_simp_red.mesh (../shared/data, skipped when absent), with 1 and 2
+// brain_simp_red.mesh ($FOLDKIT_SHARED/data, skipped when absent), with 1 and 2
 // threads. The counter ns_per_tet_step is wall time per (step x tet).
 //
 // Mesh ids: 0 default brain (mesh-prep defaults: surface 0.05, interior

@@ -1,4 +1,4 @@
-// Real meshes from /work/shared/data (skipped when absent). Expected counts
+// Real meshes from $FOLDKIT_SHARED/data (skipped when absent). Expected counts
 // and measures come from the data README, not from our code.
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // GCC 12 false positive inside Eigen AVX-512 GEMM kernels.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 // Laplace-Beltrami assembly and the eigen-solver against the reference
-// values of ../shared/reference/spectra.md (slam, independent code).
+// values of $FOLDKIT_SHARED/reference/spectra.md (slam, independent code).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,5 @@
-// SPANGY pieces against analytic references and ../shared/reference/spectra.md.
+// SPANGY pieces against analytic references and the shared reference spectra
+// ($FOLDKIT_SHARED/reference/spectra.md: slam, independent code; skipped when absent).
 // GCC 12 false positive inside Eigen AVX-512 GEMM kernels.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <gtest/gtest.h>
