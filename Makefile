@@ -82,11 +82,11 @@ $(BUILD)/bench/%: $(BUILD)/tests/bench/%.o $(SUPPORT_OBJ) $(LIBA)
 	$(CXX) $(CXXFLAGS) $< $(SUPPORT_OBJ) $(LIBA) -lbenchmark -pthread $(LDLIBS) -o $@
 
 deps:
-	@scripts/deps.sh
+	@scripts/deps.sh test
 
 # Packages first (a fresh machine has none of them), then build, then run.
 test:
-	@scripts/deps.sh
+	@scripts/deps.sh test
 	@$(MAKE) --no-print-directory -j$(JOBS) tests-build
 	@BUILD=$(BUILD) tests/run.sh
 

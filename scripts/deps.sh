@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages foldkit needs, only those that are missing.
-# Run as root (or with sudo available). Called by make deps / test / demo / bench.
+# `deps.sh` installs what building and running need (make demo, paper, bench);
+# `deps.sh test` adds what only the tests use (make test, make deps). With
+# everything present it installs nothing and needs no root, so the pipelines
+# run as any user on a prepared machine; otherwise run it as root (or with
+# sudo available).
 set -euo pipefail
 pkgs=(
   g++ make git time
@@ -13,10 +17,12 @@ pkgs=(
   zlib1g-dev         # compressed VTK XML arrays, gzip GIFTI, PNG
   libcli11-dev       # command-line parsing for every tool
   nlohmann-json3-dev # JSON results
-  libgtest-dev       # unit tests
   libbenchmark-dev   # make bench
   gnuplot-nox        # charts
   jq                 # pipelines/spangy_accuracy: collecting JSON results into CSV
+)
+test_pkgs=(
+  libgtest-dev       # unit tests
   python3-meshio     # tests only: proves our VTK files are readable by meshio
   slurm-wlm slurmctld slurmd  # tests only: a one-node Slurm for tests/cli/slurm_paper.sh
   munge              # Slurm's authentication daemon (started by that test, in its temp dir)
@@ -24,6 +30,7 @@ pkgs=(
   python3-nibabel    # tests only: reads our GIFTI, writes FreeSurfer surfaces for our readers
   python3-vtk9       # tests only: reads our .pvd/.vtu time series (tests/cli/paraview_series.sh)
 )
+[ "${1:-}" = test ] && pkgs+=("${test_pkgs[@]}")
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
