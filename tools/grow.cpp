@@ -9,6 +9,7 @@
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "core/format_number.hpp"
 #include "core/progress.hpp"
 #include "io/state_io.hpp"
 #include "model/grow_report.hpp"
@@ -37,9 +38,7 @@ struct Options {
 } opt;
 
 std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
+  return format_number(v, "%.10g");
 }
 
 // The parameter options as given (model units) and which were given.

@@ -16,6 +16,7 @@
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "core/format_number.hpp"
 #include "core/progress.hpp"
 #include "io/eigenpairs_file.hpp"
 #include "io/mesh_io.hpp"
@@ -50,9 +51,7 @@ struct Options {
 constexpr double kMemoryFraction = 0.8;
 
 std::string g3(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
+  return format_number(v, "%.3g");
 }
 constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
 

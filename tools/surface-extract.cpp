@@ -4,6 +4,7 @@
 
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "core/format_number.hpp"
 #include "io/mesh_io.hpp"
 #include "io/state_io.hpp"
 #include "model/extract_surface.hpp"
@@ -17,9 +18,7 @@ struct Options {
 } opt;
 
 std::string num(double v, const char* f = "%.6g") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
+  return format_number(v, f);
 }
 }  // namespace
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/format_number.hpp"
 
 namespace foldkit {
 
@@ -35,9 +36,7 @@ int affine_dimension(const std::vector<P3>& p) {
 }
 
 std::string g17(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
+  return format_number(v, "%.17g");
 }
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/format_number.hpp"
 #include "measure/convex_hull_area.hpp"
 #include "mesh/surface_measures.hpp"
 
@@ -15,9 +16,7 @@ namespace foldkit {
 
 namespace {
 std::string g17(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
+  return format_number(v, "%.17g");
 }
 }  // namespace
 

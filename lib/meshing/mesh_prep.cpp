@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/format_number.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/boundary.hpp"
 #include "mesh/check_closed_surface.hpp"
@@ -15,9 +16,7 @@ namespace foldkit {
 
 namespace {
 std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
+  return format_number(v, f);
 }
 }  // namespace
 

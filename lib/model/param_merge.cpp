@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/format_number.hpp"
 #include "model/growth_schedule.hpp"
 
 namespace foldkit {
@@ -11,9 +12,7 @@ namespace foldkit {
 namespace {
 
 std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
+  return format_number(v, "%.10g");
 }
 
 // One floating-point option: its name, field, given flag, the factor from

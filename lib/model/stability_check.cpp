@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/format_number.hpp"
 #include "mesh/boundary.hpp"
 #include "model/contact.hpp"
 #include "model/tet_stability.hpp"
@@ -11,9 +12,7 @@ namespace foldkit {
 
 namespace {
 std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
+  return format_number(v, "%.10g");
 }
 }  // namespace
 

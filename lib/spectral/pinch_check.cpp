@@ -1,5 +1,7 @@
 #include "spectral/pinch_check.hpp"
 
+#include "core/format_number.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -7,9 +9,7 @@ namespace foldkit {
 
 namespace {
 std::string g3(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
+  return format_number(v, "%.3g");
 }
 }  // namespace
 
