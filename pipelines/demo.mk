@@ -32,7 +32,7 @@ GIS      := $(GA:%=$(W)/gi-GA%.json)
 SPECTRA  := $(GA:%=$(W)/spangy-GA%.json)
 PNGS     := $(PICTURES:%=$(R)/surface-GA%.png)
 
-all: $(R)/table.md $(R)/volume_fit.json $(PNGS) $(R)/brain.txt $(R)/series.pvd
+all: $(R)/table.md $(R)/volume_fit.json $(PNGS) $(R)/brain.txt $(W)/series.pvd
 	@cat $(R)/table.txt
 
 $(R)/brain.txt: $(brain_prereq)
@@ -72,8 +72,9 @@ $(R)/volume_fit.json: $(SURFACES) $(BIN)/volume-fit
 	@$(BIN)/volume-fit $(SURFACES) --chart $(R)/volume.png $(Q) -o $@
 
 # ParaView time series over GA (open it in ParaView and press play); file=
-# paths are relative to $(R), so the collection follows the surfaces in $(W).
-$(R)/series.pvd: $(SURFACES) $(BIN)/series
+# paths are relative to the .pvd, which sits beside the surfaces in $(W), so
+# the curated copy in results/demo (make demo-results) never holds a dangling one.
+$(W)/series.pvd: $(SURFACES) $(BIN)/series
 	@mkdir -p $(@D)
 	@$(BIN)/series $(SURFACES) $(Q) -o $@
 
