@@ -379,23 +379,6 @@ Mesh read(const std::string& bytes, const std::string&) {
   return m;
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '&')
-      o += "&amp;";
-    else if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '"')
-      o += "&quot;";
-    else
-      o += c;
-  }
-  return o;
-}
-
 // What one file holds (docs/design.md section 3.2): everything (.gii), the
 // geometry (.surf.gii), scalar measures (.shape.gii) or labels (.label.gii).
 enum class Part { All, Geometry, Shape, Label };

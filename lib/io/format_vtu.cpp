@@ -40,29 +40,6 @@ constexpr int kVtkTriangle = 5, kVtkTetra = 10;
 
 // ---------------------------------------------------------------- writing
 
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
-}
-
 // Appends the compressed base64 payload of `n` bytes.
 void append_compressed(std::string& out, const std::uint8_t* data, std::size_t n) {
   const std::size_t nblocks = (n + kBlockSize - 1) / kBlockSize;

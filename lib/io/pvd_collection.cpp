@@ -7,26 +7,9 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/text_tokens.hpp"
+#include "io/xml_scan.hpp"
 
 namespace foldkit {
-namespace {
-std::string attribute_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '&')
-      o += "&amp;";
-    else if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '"')
-      o += "&quot;";
-    else
-      o += c;
-  }
-  return o;
-}
-}  // namespace
 
 std::string pvd_text(std::vector<CollectionEntry> entries) {
   for (const auto& e : entries)
@@ -45,7 +28,7 @@ std::string pvd_text(std::vector<CollectionEntry> entries) {
       "  <Collection>\n";
   for (const auto& e : entries)
     out += "    <DataSet timestep=\"" + format_number(e.time) + "\" group=\"\" part=\"0\" file=\"" +
-           attribute_escape(e.file) + "\"/>\n";
+           xml_escape(e.file) + "\"/>\n";
   out += "  </Collection>\n</VTKFile>\n";
   return out;
 }

@@ -43,4 +43,8 @@ struct XmlDocument {
 // Parses `src`. Throws Error with a line number on malformed XML.
 XmlDocument xml_parse(std::string_view src, std::string_view stop_at = {});
 
+// s with & < > " replaced by their entities: safe as element text and as a
+// double-quoted attribute value (the writers of VTU, GIFTI and .pvd files).
+std::string xml_escape(const std::string& s);
+
 }  // namespace foldkit

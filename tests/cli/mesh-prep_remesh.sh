@@ -7,25 +7,7 @@
 # tets meeting at one vertex) is refused, naming the problem. With the shared
 # data: the dHCP brain remeshed grows a short segment with contact.
 . "$(dirname "$0")/helpers/common.sh"
-cat > cube.mesh <<'M'
-8
-100 200 300
-110 200 300
-110 210 300
-100 210 300
-100 200 310
-110 200 310
-110 210 310
-100 210 310
-6
-1 1 2 3 7
-1 1 3 4 7
-1 1 4 8 7
-1 1 8 5 7
-1 1 5 6 7
-1 1 6 2 7
-0
-M
+cube_mesh > cube.mesh
 $BIN/mesh-prep cube.mesh -o asis.vtu --report asis.json 2>err.txt
 $BIN/mesh-prep cube.mesh --surface-spacing 0.25 -o ignored.vtu 2>err.txt
 grep -q "spacing options are ignored (--remesh" err.txt || fail "no hint at --remesh for a tet mesh with spacings"

@@ -3,25 +3,7 @@
 # input mesh's own coordinates. Golden: the input file itself (a cube of six
 # tets, 10 units wide, centred far from the origin, written here by hand).
 . "$(dirname "$0")/helpers/common.sh"
-cat > cube.mesh <<'M'
-8
-100 200 300
-110 200 300
-110 210 300
-100 210 300
-100 200 310
-110 200 310
-110 210 310
-100 210 310
-6
-1 1 2 3 7
-1 1 3 4 7
-1 1 4 8 7
-1 1 8 5 7
-1 1 5 6 7
-1 1 6 2 7
-0
-M
+cube_mesh > cube.mesh
 $BIN/mesh-prep cube.mesh -q -o s22.vtu
 $BIN/surface-extract s22.vtu --frame subject -q -o subj.off
 $BIN/surface-extract s22.vtu -q -o mm.off

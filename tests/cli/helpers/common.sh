@@ -17,3 +17,28 @@ expect_error() {
   [ "$rc" -eq "$want" ] || { cat err.txt >&2; fail "'$*' exited $rc, expected $want"; }
   grep -Eq -- "$pattern" err.txt || { cat err.txt >&2; fail "'$*' stderr lacks /$pattern/"; }
 }
+
+# cube_mesh: a Netgen .mesh of the cube [100,110] x [200,210] x [300,310]
+# (volume 1000) split into six tets around its diagonal, written by hand: an
+# independent golden input whose corners and volume are known exactly.
+cube_mesh() {
+  cat <<'M'
+8
+100 200 300
+110 200 300
+110 210 300
+100 210 300
+100 200 310
+110 200 310
+110 210 310
+100 210 310
+6
+1 1 2 3 7
+1 1 3 4 7
+1 1 4 8 7
+1 1 8 5 7
+1 1 5 6 7
+1 1 6 2 7
+0
+M
+}
