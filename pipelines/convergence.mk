@@ -15,6 +15,7 @@ include pipelines/common.mk
 .DEFAULT_GOAL := all
 
 W ?= build/work/convergence
+include pipelines/lock.mk
 R ?= results/convergence
 Q := --quiet --force --threads 1
 SPANGY_OPTS ?= --eigenpairs 1500

@@ -11,6 +11,7 @@ HI        ?= 2.48
 GA        ?= 22 24 26 28 29 30 32 34
 PICTURES  ?= 22 29 32 34
 W         ?= build/work/demo$(brain_suffix)
+include pipelines/lock.mk
 R         ?= build/demo$(brain_suffix)
 PREP_OPTS ?=
 # --dt-scale 3: on this mesh (spacing 0.05) the measures at 29 and 34 GW

@@ -15,6 +15,7 @@ GA     ?= 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40
 VOL_HI ?= 2.48
 MORPHO_GA ?= 29 32 34 36 40
 W      ?= build/work/paper$(brain_suffix)
+include pipelines/lock.mk
 R      ?= results/paper$(brain_suffix)
 Q      := --quiet --force
 # THREADS=n: --threads n for mesh-prep, grow and spangy (empty: the tools'

@@ -13,6 +13,7 @@ include pipelines/common.mk
 
 SHARED ?= $(abspath ../shared)
 W      ?= build/work/spangy_accuracy
+include pipelines/lock.mk
 R      ?= results/convergence
 REPS   ?= 1
 # Headline runs repeated for medians.

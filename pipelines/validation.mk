@@ -13,6 +13,7 @@ include pipelines/common.mk
 .NOTPARALLEL:
 
 W   ?= build/work/validation
+include pipelines/lock.mk
 R   ?= results/validation
 RUN := pipelines/validation/run_case.sh
 COMMON_GROW := --thickening-mm 0 --mu-grey 1

@@ -1,16 +1,19 @@
 // grow: one integration segment of the growth model, state at GA a -> state
 // at GA b (docs/design.md section 4). Thin adapter over lib/model/simulation.hpp.
+#include <sys/stat.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
 #include "core/format_number.hpp"
 #include "core/progress.hpp"
+#include "io/checkpoint.hpp"
 #include "io/state_io.hpp"
 #include "model/grow_report.hpp"
 #include "model/growth_schedule.hpp"
@@ -23,9 +26,10 @@ namespace foldkit::cli {
 
 namespace {
 struct Options {
-  std::string input, output, log, report;
+  std::string input, output, log, report, checkpoint;
   double to_ga = 0;
   int log_every = 100;
+  long long checkpoint_every = 1000;
   bool override_params = false;
   // Option values in the units users type (mm for thicknesses).
   double thickness_mm = 2.48, thickening_mm = 0.3;
@@ -92,9 +96,11 @@ std::ofstream open_log() {
   return log;
 }
 
-// Steps n0 -> n1, writing --log rows (when log is open) and the progress
-// bar; returns the wall seconds of the loop.
-double integrate(Simulation& sim, long long n0, long long n1, std::ofstream& log, Progress& bar) {
+// Steps n0 -> n1, writing --log rows (when log is open), the progress bar
+// and, after every global step n, on_step(n); returns the wall seconds of
+// the loop.
+double integrate(Simulation& sim, long long n0, long long n1, std::ofstream& log, Progress& bar,
+                 const std::function<void(long long)>& on_step) {
   const auto start = std::chrono::steady_clock::now();
   StepLog row;
   char line[512];
@@ -106,7 +112,9 @@ double integrate(Simulation& sim, long long n0, long long n1, std::ofstream& log
                     row.t, row.ga, row.kinetic, row.elastic, row.max_displacement, row.inverted,
                     row.contact_pairs);
       log << line << std::flush;
+      if (!log) throw Error("writing log file '" + opt.log + "' failed (disk full?)");
     }
+    on_step(n + 1);
     const long long done = n + 1 - n0;
     if (done % 50 == 0 || n + 1 == n1) {
       const double el = bar.elapsed_seconds();
@@ -201,6 +209,14 @@ void usage(CLI::App& app) {
   app.add_option("--log-every", opt.log_every, "log every N global steps")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--checkpoint", opt.checkpoint,
+                 "state file written every --checkpoint-every global steps (atomically); when "
+                 "it exists and belongs to this segment (same input state, parameters and "
+                 "--to-ga), the run resumes from it, with the bytes of an uninterrupted run; "
+                 "removed when the output is written");
+  app.add_option("--checkpoint-every", opt.checkpoint_every, "global steps between checkpoints")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 }
 
 void run() {
@@ -220,18 +236,43 @@ void run() {
   if (!stability.refusal.empty()) throw Error(stability.refusal);
   for (const std::string& w : stability.warnings) warn(w);
   for (const std::string& n : stability.notes) info(n);
-  const long long n0 = start_step(s, dt, first);
+  long long n0 = start_step(s, dt, first);
   const long long n1 = std::max(n0, step_of_time(t_of_ga(opt.to_ga), dt));
 
   const double ga_from = s.ga;
+  const CheckpointTag tag{state_fingerprint(s), n1};
+  if (!opt.checkpoint.empty()) {
+    struct stat st;
+    if (::stat(opt.checkpoint.c_str(), &st) != 0) check_output(opt.checkpoint);
+    std::string why;
+    if (std::optional<State> c = read_checkpoint(opt.checkpoint, tag, why)) {
+      if (c->step < n0 || c->step > n1)
+        throw Error("checkpoint '" + opt.checkpoint + "' is at step " + std::to_string(c->step) +
+                    ", outside this segment's steps " + std::to_string(n0) + " -> " +
+                    std::to_string(n1));
+      info("resuming from checkpoint '" + opt.checkpoint + "' at step " + std::to_string(c->step));
+      s = std::move(*c);
+      n0 = s.step;
+    } else if (!why.empty()) {
+      warn(why + "; starting afresh and overwriting it");
+    }
+  }
   Simulation sim(s, n0);
+  State scratch;  // the checkpoint's state, filled from sim at each checkpoint
+  const auto on_step = [&](long long n) {
+    if (opt.checkpoint.empty() || n % opt.checkpoint_every != 0 || n >= n1) return;
+    if (scratch.tets.rows() == 0) scratch = s;
+    sim.store(scratch);
+    scratch.ga = ga_of_t(scratch.t);
+    write_checkpoint(scratch, tag, opt.checkpoint);
+  };
   std::ofstream log = open_log();
   const long long total = n1 - n0;
   info("GA " + num(s.ga) + " -> " + num(opt.to_ga) + ": steps " + std::to_string(n0) + " -> " +
        std::to_string(n1) + ", dt " + num(dt) + ", " + std::to_string(sim.num_tets()) + " tets, " +
        std::to_string(sim.num_points()) + " nodes" + (first ? " (parameters set)" : ""));
   Progress bar("grow", static_cast<double>(total), quiet());
-  const double secs = integrate(sim, n0, n1, log, bar);
+  const double secs = integrate(sim, n0, n1, log, bar, on_step);
   const long inverted = sim.inverted_now();
   sim.store(s);
   s.ga = opt.to_ga;
@@ -249,6 +290,9 @@ void run() {
                         secs,      inverted,   stability};
     write_file_atomic(opt.report, grow_report(g).dump(2) + "\n");
   }
+  // The output holds everything the checkpoint did; a kill before this line
+  // leaves a checkpoint that a rerun with --force resumes from.
+  if (!opt.checkpoint.empty()) std::remove(opt.checkpoint.c_str());
 }
 
 }  // namespace foldkit::cli

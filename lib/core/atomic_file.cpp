@@ -1,5 +1,6 @@
 #include "core/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -27,15 +28,33 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   }
   // Same folder as the destination so rename() stays on one file system.
   tmp_ = path + ".tmp" + std::to_string(::getpid());
+  // Preferably an unnamed file (O_TMPFILE): until commit() it has no name,
+  // so a process killed with SIGKILL (which runs no destructor) leaves
+  // nothing behind in the folder. File systems without O_TMPFILE, or no
+  // /proc to reopen it through, fall back to the named temporary.
+  std::string dir = path.substr(0, path.find_last_of('/') + 1);
+  if (dir.empty()) dir = ".";
+  anon_fd_ = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  if (anon_fd_ >= 0) {
+    file_ = std::make_unique<std::ofstream>(proc_path(anon_fd_), std::ios::binary);
+    if (*file_) return;
+    ::close(anon_fd_);
+    anon_fd_ = -1;
+  }
   file_ = std::make_unique<std::ofstream>(tmp_, std::ios::binary | std::ios::trunc);
   if (!*file_) throw Error("cannot create '" + tmp_ + "' for writing '" + path + "'");
+}
+
+std::string AtomicFile::proc_path(int fd) {
+  return "/proc/self/fd/" + std::to_string(fd);
 }
 
 AtomicFile::~AtomicFile() {
   if (file_ && !committed_ && !direct_) {
     file_->close();
-    std::remove(tmp_.c_str());
+    if (anon_fd_ < 0) std::remove(tmp_.c_str());
   }
+  if (anon_fd_ >= 0) ::close(anon_fd_);
 }
 
 std::ostream& AtomicFile::stream() {
@@ -56,6 +75,15 @@ void AtomicFile::commit() {
     if (!ok) throw Error("writing '" + path_ + "' failed");
     committed_ = true;
     return;
+  }
+  // An unnamed file gets its temporary name only now, immediately before
+  // the rename over the destination (linkat cannot replace an existing
+  // file), so the window in which a kill leaves a named temporary is two
+  // system calls long.
+  if (ok && anon_fd_ >= 0) {
+    std::remove(tmp_.c_str());
+    ok = ::linkat(AT_FDCWD, proc_path(anon_fd_).c_str(), AT_FDCWD, tmp_.c_str(),
+                  AT_SYMLINK_FOLLOW) == 0;
   }
   if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     std::remove(tmp_.c_str());

@@ -1,6 +1,8 @@
 // Atomic output: data is written to a temporary file in the destination's
 // folder and renamed over the destination only by commit(), so an interrupted
 // tool never leaves a half-written file that Make would take as up to date.
+// The temporary has no name while it is written (O_TMPFILE where the file
+// system supports it), so even SIGKILL leaves no partial file behind.
 // The path "-" writes to stdout directly (nothing to rename), and so does an
 // existing non-regular file such as /dev/null or a FIFO (written through,
 // never replaced).
@@ -28,6 +30,8 @@ class AtomicFile {
   std::unique_ptr<std::ofstream> file_;
   bool committed_ = false;
   bool direct_ = false;  // non-regular destination: no temporary, no rename
+  int anon_fd_ = -1;     // the unnamed temporary (O_TMPFILE), or -1
+  static std::string proc_path(int fd);
 };
 
 // Convenience: writes `content` to `path` atomically.

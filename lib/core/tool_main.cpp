@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -96,6 +97,10 @@ void warn(const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace foldkit;
+  // A write beyond the file-size limit (ulimit -f) then fails with EFBIG,
+  // which the writers report as an error naming the file, instead of
+  // SIGXFSZ killing the tool with a core dump and no message.
+  std::signal(SIGXFSZ, SIG_IGN);
   const cli::ToolSpec s = cli::spec();
   cli::g_name = s.name;
   CLI::App app{s.summary + (s.description.empty() ? "" : "\n\n" + s.description), s.name};

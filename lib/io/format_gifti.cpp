@@ -230,6 +230,12 @@ GiftiArray decode(const XmlNode& da) {
   std::string_view text = data ? data->text : std::string_view();
   const std::string* enc_attr = da.attribute("Encoding");
   const std::string enc = enc_attr ? *enc_attr : "ASCII";
+  // A file must never make us open another path (a GIFTI from elsewhere
+  // could name /etc/shadow or a device): any named external file is refused,
+  // whatever the encoding says.
+  if (const std::string* ext = da.attribute("ExternalFileName"); ext && !ext->empty())
+    throw Error("the array names an external data file '" + *ext +
+                "'; external data files are not read (docs/design.md section 6.3)");
   // Refuse sizes the data cannot hold before allocating for them.
   const double room = enc == "ASCII"              ? text.size() / 2.0 + 1
                       : enc == "Base64Binary"     ? text.size() * 0.75 / t->size + 1

@@ -91,9 +91,15 @@ class Scanner {
           doc.stopped = raw;
           return doc;
         }
-        if (!empty)
+        if (!empty) {
+          // The tree is freed recursively (each node owns its children), so
+          // a hostile file nested a million deep would overflow the stack
+          // on destruction; no format we read nests more than a few levels.
+          if (stack.size() >= kMaxDepth)
+            fail("elements nested deeper than " + std::to_string(kMaxDepth) + " (<" + raw->name +
+                 ">)");
           stack.push_back(raw);
-        else if (stack.empty())
+        } else if (stack.empty())
           return finish(std::move(doc));
       }
     }
@@ -103,6 +109,7 @@ class Scanner {
   }
 
  private:
+  static constexpr std::size_t kMaxDepth = 256;
   XmlDocument finish(XmlDocument doc) { return doc; }
 
   [[noreturn]] void fail(const std::string& what) const {

@@ -40,7 +40,9 @@ struct XmlDocument {
   const XmlNode* stopped = nullptr;
 };
 
-// Parses `src`. Throws Error with a line number on malformed XML.
+// Parses `src`. Throws Error with a line number on malformed XML and on
+// elements nested deeper than 256 (hostile input: the tree is freed
+// recursively).
 XmlDocument xml_parse(std::string_view src, std::string_view stop_at = {});
 
 // s with & < > " replaced by their entities: safe as element text and as a

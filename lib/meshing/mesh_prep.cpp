@@ -18,6 +18,20 @@ namespace {
 std::string fmt(const char* f, double v) {
   return format_number(v, f);
 }
+
+// Coordinates whose magnitude or extent squared over- or underflows a
+// double (1e308, 1e-200) would send CGAL's mesher into an endless refinement
+// on infinities, so they are refused up front, naming the file
+// (docs/design.md section 6.3). Real inputs are in mm or m: far inside.
+void check_input_extent(const Points& V, const std::string& path) {
+  if (V.rows() == 0) return;
+  const double big = V.cwiseAbs().maxCoeff();
+  const double extent = (V.colwise().maxCoeff() - V.colwise().minCoeff()).maxCoeff();
+  if (!(big < 1e30) || !(extent > 1e-30))
+    throw Error(path + ": coordinates reach " + fmt("%.3g", big) + " with an extent of " +
+                fmt("%.3g", extent) +
+                " input units; mesh-prep needs magnitudes below 1e30 and an extent above 1e-30");
+}
 }  // namespace
 
 int parse_midplane_axis(const std::string& a) {
@@ -107,6 +121,7 @@ TetMesh mesh_prep_input(const MeshPrepPlan& p, const std::function<void(const st
     return out;
   }
   Mesh m = read_mesh(p.input);
+  check_input_extent(m.points, p.input);
   if (m.is_surface()) {
     const Tris F = m.cells;
     with_context(p.input, [&] { check_closed_surface(m.points, F); });

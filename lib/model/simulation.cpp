@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/format_number.hpp"
 #include "mesh/boundary.hpp"
 #include "model/growth_schedule.hpp"
 
@@ -15,7 +16,15 @@ double time_step(const ModelParams& p, double mesh_spacing) {
 }
 
 long long step_of_time(double t, double dt) {
-  return std::llround(t / dt);
+  // Beyond 2^53 steps a double no longer holds every step index (and
+  // llround overflows to a meaningless value: a density of 1e-308 once gave
+  // a segment of 0 steps), so such a grid is refused rather than rounded.
+  const double n = t / dt;
+  if (!(std::fabs(n) <= 9007199254740992.0))
+    throw Error("time step dt = " + format_number(dt, "%.4g") + " gives " +
+                format_number(n, "%.4g") + " steps to t = " + format_number(t, "%.4g") +
+                ", more than the 2^53 a run can count; check --density, --bulk, --dt-scale");
+  return std::llround(n);
 }
 
 namespace {

@@ -43,7 +43,8 @@ constexpr double kMaxInvertedFraction = 0.01;
 
 // dt of the model, from the state's parameters and mesh spacing.
 double time_step(const ModelParams& p, double mesh_spacing);
-// Index of the grid step closest to time t: llround(t / dt).
+// Index of the grid step closest to time t: llround(t / dt). Throws Error
+// when t / dt is not finite or above 2^53 (a grid too fine to count).
 long long step_of_time(double t, double dt);
 
 // One row of the --log CSV: the state at the start of step `step`.

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -44,6 +45,28 @@ TEST(AtomicFile, RegularFileReplacedOnlyByCommit) {
   EXPECT_EQ(entries, 1) << "a temporary file was left behind";
   write_file_atomic(p.string(), "new\n");
   EXPECT_EQ(slurp(p), "new\n");
+  fs::remove_all(dir);
+}
+
+// SIGKILL runs no destructor, so a named temporary written beside the
+// destination would stay behind as a partial file; while the data is being
+// written the folder must hold nothing but what was there before.
+TEST(AtomicFile, NothingNamedInTheFolderUntilCommit) {
+  const fs::path dir = temp_dir(), p = dir / "out.txt";
+  write_file_atomic(p.string(), "old\n");
+  {
+    AtomicFile f(p.string());
+    f.stream() << std::string(1 << 20, 'x') << std::flush;
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename());
+    ASSERT_EQ(names.size(), 1u) << "a named temporary exists while writing: " << names.back();
+    EXPECT_EQ(names[0], "out.txt");
+    f.commit();
+  }
+  EXPECT_EQ(slurp(p).size(), std::size_t{1} << 20);
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);
   fs::remove_all(dir);
 }
 

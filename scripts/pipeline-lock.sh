@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# pipeline-lock.sh DIR OWNER_PID: an exclusive lock on the work folder DIR
+# (DIR/.lock, flock(1)) held until process OWNER_PID (the make running the
+# pipeline) exits, so that two pipelines never write one work folder at
+# once (docs/design.md section 6). Prints "locked", or "busy" and the
+# holder's pid when another pipeline holds it. Called by pipelines/lock.mk.
+set -u
+dir=$1 owner=$2
+mkdir -p "$dir" || { echo "cannot create $dir"; exit 0; }
+exec 9>>"$dir/.lock" || { echo "cannot open $dir/.lock"; exit 0; }
+if ! flock -n 9; then
+  echo "busy: held by make pid $(cat "$dir/.lock.owner" 2>/dev/null || echo '?')"
+  exit 0
+fi
+echo "$owner" >"$dir/.lock.owner"
+# The holder inherits the locked descriptor; flock locks belong to the open
+# file, so the lock lives as long as the holder. Its output goes nowhere,
+# or make's $(shell) would wait for it.
+(
+  while kill -0 "$owner" 2>/dev/null; do sleep 0.2; done
+  rm -f "$dir/.lock.owner"
+) 9>&9 </dev/null >/dev/null 2>&1 &
+echo locked

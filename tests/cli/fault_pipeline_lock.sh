@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Faults: a second pipeline started on the work folder of a running one
+# stops at once with a clear message (pipelines/lock.mk) and leaves the
+# first one's run intact; once the first has finished, the folder is free.
+source "${BASH_SOURCE%/*}/helpers/common.sh"
+root=$(cd "${BASH_SOURCE%/*}/../.." && pwd)
+run() {  # run WORKDIR RESULTS [extra make args]
+  local w=$1 r=$2; shift 2
+  make --no-print-directory -C "$root" -f pipelines/demo.mk BIN="$BIN" W="$PWD/$w" R="$PWD/$r" \
+    GA="22 22.5 23" PICTURES="23" SPANGY_OPTS="--eigenpairs 120" \
+    PREP_OPTS="--surface-spacing 0.12 --interior-spacing 0.3" GROW_OPTS="--threads 1" "$@"
+}
+run w r1 >first.log 2>&1 &
+first=$!
+for _ in $(seq 200); do [ -s w/.lock.owner ] && break; sleep 0.05; done
+[ -s w/.lock.owner ] || { kill "$first" 2>/dev/null; fail "the first pipeline took no lock"; }
+rc=0
+run w r2 >second.log 2>&1 || rc=$?
+cat second.log
+[ $rc -eq 2 ] || { kill "$first"; fail "the second pipeline exited $rc, expected 2 (make's error)"; }
+grep -q "is in use by another pipeline" second.log || { kill "$first"; fail "no clear refusal"; }
+grep -q "held by make pid $first\b\|held by make pid [0-9]" second.log || fail "the holder is not named"
+[ ! -e r2 ] || fail "the refused pipeline wrote results"
+wait "$first" || { cat first.log; fail "the first pipeline failed beside the refused one"; }
+[ -s r1/table.csv ] || fail "the first pipeline's table is missing"
+# Released with the first make: the same folder runs again (nothing to do).
+for _ in $(seq 50); do [ -e w/.lock.owner ] || break; sleep 0.1; done
+run w r1 >third.log 2>&1 || { cat third.log; fail "the folder stayed locked after the first pipeline"; }
+exit 0
