@@ -1,6 +1,7 @@
 # foldkit: top-level build. GNU Make only; every tool in tools/ becomes build/bin/<tool>.
 #   make            build every tool
-#   make demo       run pipelines/demo.mk on the built-in default brain (into build/demo)
+#   make demo       build the tools it needs, run pipelines/demo.mk on the built-in
+#                   default brain (into build/demo)
 #   make test       unit tests, golden and failure tests (prints "N passed, N failed")
 #   make bench      benchmarks (Google Benchmark + whole-pipeline timings)
 #   make paper      the study (pipelines/paper.mk)
@@ -36,8 +37,18 @@ UNIT_OBJ := $(UNIT_SRC:%.cpp=$(BUILD)/%.o)
 BENCH_SRC:= $(wildcard tests/bench/*.cpp)
 BENCHES  := $(BENCH_SRC:tests/bench/%.cpp=$(BUILD)/bench/%)
 BENCH_OBJ:= $(BENCH_SRC:%.cpp=$(BUILD)/%.o)
+# make demo builds only the tools pipelines/demo.mk runs (every $(BIN)/<tool>
+# it names) and the library objects they need (scripts/lib-sources.sh, the
+# closure of their includes), into an archive of its own so that the full
+# $(LIBA) never lacks an object: 9 of 17 tools, 67 of 86 library objects
+# (results/demo/BUILD.md). Recursive (=): evaluated only by make demo.
+DEMO_TOOLS    = $(sort $(patsubst $$(BIN)/%,%,$(shell grep -o '$$(BIN)/[a-z0-9-]*' pipelines/demo.mk)))
+DEMO_LIB_SRC  = $(shell scripts/lib-sources.sh $(DEMO_TOOLS:%=tools/%.cpp))
+# `$(call timed,WHAT) COMMAND`: runs COMMAND and prints its wall and CPU time
+# (user + sys, the figure that stays put on a loaded machine).
+timed = /usr/bin/time -f "[demo] $(1): %e s wall, %U s user + %S s sys CPU"
 
-.PHONY: all tools tests-build test bench demo demo-results paper deps clean format check-layers
+.PHONY: all tools tests-build test bench demo demo-tools demo-results paper deps clean format check-layers
 .DELETE_ON_ERROR:
 # The objects of tools, tests and benchmarks are built by chained pattern
 # rules, which make would otherwise treat as intermediate and delete after
@@ -95,10 +106,16 @@ bench:
 	@$(MAKE) --no-print-directory -j$(JOBS) $(BINS) $(BENCHES)
 	@BUILD=$(BUILD) tests/bench/run.sh
 
+# Only the tools the demo runs, from their own archive (see DEMO_TOOLS).
+demo-tools:
+	@$(MAKE) --no-print-directory -j$(JOBS) LIB_SRC="$(DEMO_LIB_SRC)" \
+	  LIBA=$(BUILD)/libfoldkit-demo.a $(DEMO_TOOLS:%=$(BUILD)/bin/%)
+
+# Build and pipeline are timed apart: a first run's time is mostly the build.
 demo:
 	@scripts/deps.sh
-	@$(MAKE) --no-print-directory -j$(JOBS) tools
-	@$(MAKE) --no-print-directory -f pipelines/demo.mk BIN=$(abspath $(BUILD)/bin)
+	@$(call timed,build) $(MAKE) --no-print-directory demo-tools
+	@$(call timed,pipeline) $(MAKE) --no-print-directory -f pipelines/demo.mk BIN=$(abspath $(BUILD)/bin)
 
 # Refreshes the curated copy in results/demo (tracked) from the same run.
 demo-results:

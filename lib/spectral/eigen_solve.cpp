@@ -66,12 +66,13 @@ struct Factor {
   std::unique_ptr<SparseLDLT> ldlt;
 };
 
-Factor factor_at(const SparseMatrixd& L, const SparseMatrixd& B, double sigma) {
+Factor factor_at(const SparseMatrixd& L, const SparseMatrixd& B, const SparseLDLTAnalysis& an,
+                 double sigma) {
   Factor f;
   f.sigma = sigma;
   SparseMatrixd M = L - sigma * B;
   f.ldlt = std::make_unique<SparseLDLT>();
-  f.singular = !f.ldlt->factor(M);
+  f.singular = !f.ldlt->factor(M, an);
   f.below = f.ldlt->negative_pivots();
   return f;
 }
@@ -81,12 +82,13 @@ Factor factor_at(const SparseMatrixd& L, const SparseMatrixd& B, double sigma) {
 // pivot away from any eigenvalue (a nearly singular leading block), so the
 // nudges grow geometrically up to a tenth of the Weyl spacing `scale`: the
 // slicing only needs a shift near its target, not at it.
-Factor factor_near(const SparseMatrixd& L, const SparseMatrixd& B, double sigma, double scale) {
+Factor factor_near(const SparseMatrixd& L, const SparseMatrixd& B, const SparseLDLTAnalysis& an,
+                   double sigma, double scale) {
   std::string why;
   double step = scale * 1e-7;
   const double sigma0 = sigma;
   for (int attempt = 0; attempt < 12; ++attempt) {
-    Factor f = factor_at(L, B, sigma);
+    Factor f = factor_at(L, B, an, sigma);
     if (!f.singular) return f;
     why = f.ldlt->failure();
     sigma += step;
@@ -414,6 +416,10 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
   EigenPairs out;
   auto t_fact = Clock::now();
   double fact_s = 0;
+  // One fill-reducing ordering for every shift: L - sigma B has the pattern
+  // of L + B whatever sigma is (spectral/sparse_ldlt.hpp).
+  const SparseMatrixd pattern = L + B;
+  const SparseLDLTAnalysis analysis(pattern);
 
   // Eigenpairs per run: ARPACK's re-orthogonalisation grows as n ncv^2 per
   // run, the per-run overhead (factorisation, overlap) as n; small meshes
@@ -425,7 +431,7 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
   std::vector<RunSpec> runs;
   if (!slice) {
     // One run around a small negative shift: L - sigma B positive definite.
-    factors.push_back(factor_near(L, B, -1e-2 * lambda_unit, lambda_unit));
+    factors.push_back(factor_near(L, B, analysis, -1e-2 * lambda_unit, lambda_unit));
     fact_s += seconds_since(t_fact);
     int ncv = std::min(n, std::max(2 * N + 1, N + 20));
     runs.push_back({&factors[0], N, ncv, {}, {}, {}});
@@ -447,7 +453,7 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
       for (int k = 0; k < K; ++k) {
         if (!fresh[k]) continue;
         try {
-          factors[k] = factor_near(L, B, sigma[k], lambda_unit);
+          factors[k] = factor_near(L, B, analysis, sigma[k], lambda_unit);
         } catch (...) {
           failed[k] = std::current_exception();
         }

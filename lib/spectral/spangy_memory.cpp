@@ -1,6 +1,5 @@
 #include "spectral/spangy_memory.hpp"
 
-#include <suitesparse/cholmod.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,6 +7,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "spectral/sparse_ldlt.hpp"
 
 namespace foldkit {
 
@@ -71,48 +71,7 @@ SpangyMemory spangy_memory(const SpangyMemoryInput& in) {
 }
 
 std::int64_t ldlt_factor_nonzeros(const SparseMatrixd& A) {
-  const int n = static_cast<int>(A.rows());
-  if (A.cols() != n) throw Error("LDL^T analysis: matrix is not square");
-  // Lower-triangle pattern, column by column (A is column-major).
-  std::vector<int> p(static_cast<std::size_t>(n) + 1, 0), rows;
-  rows.reserve(static_cast<std::size_t>(A.nonZeros() / 2 + n));
-  for (int j = 0; j < n; ++j) {
-    for (SparseMatrixd::InnerIterator it(A, j); it; ++it)
-      if (it.row() >= j) rows.push_back(static_cast<int>(it.row()));
-    p[j + 1] = static_cast<int>(rows.size());
-  }
-  cholmod_common c;
-  cholmod_start(&c);
-  // As lib/spectral/sparse_ldlt.cpp factors: simplicial LDL^T, AMD, postordered.
-  c.supernodal = CHOLMOD_SIMPLICIAL;
-  c.final_ll = 0;
-  c.nmethods = 1;
-  c.method[0].ordering = CHOLMOD_AMD;
-  c.postorder = 1;
-  c.print = 0;
-  c.error_handler = nullptr;
-  cholmod_sparse S{};
-  S.nrow = S.ncol = static_cast<std::size_t>(n);
-  S.nzmax = rows.size();
-  S.p = p.data();
-  S.i = rows.data();
-  S.stype = -1;
-  S.itype = CHOLMOD_INT;
-  S.xtype = CHOLMOD_PATTERN;
-  S.dtype = CHOLMOD_DOUBLE;
-  S.sorted = 1;
-  S.packed = 1;
-  cholmod_factor* L = cholmod_analyze(&S, &c);
-  const double lnz = c.lnz;
-  const int status = c.status;
-  const bool ok = L != nullptr;
-  if (L) cholmod_free_factor(&L, &c);
-  cholmod_finish(&c);
-  if (!ok) throw Error("LDL^T analysis failed (CHOLMOD status " + std::to_string(status) + ")");
-  if (!(lnz >= n))
-    throw Error("LDL^T analysis gave " + std::to_string(lnz) + " factor entries for " +
-                std::to_string(n) + " columns");
-  return static_cast<std::int64_t>(lnz);
+  return SparseLDLTAnalysis(A).factor_nonzeros();
 }
 
 double physical_memory_bytes() {

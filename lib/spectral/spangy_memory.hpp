@@ -48,8 +48,8 @@ SpangyMemory spangy_memory(const SpangyMemoryInput& in);
 
 // Entries (diagonal included) of the LDL^T factor of a symmetric matrix with
 // the sparsity pattern of A (#n by #n, both triangles stored), with the
-// ordering lib/sparse_ldlt uses (CHOLMOD AMD, simplicial): a symbolic
-// analysis only, about as fast as one sparse matrix product.
+// ordering spectral/sparse_ldlt uses (CHOLMOD METIS, simplicial): a symbolic
+// analysis only (0.2 s on a 41k-vertex cortex).
 std::int64_t ldlt_factor_nonzeros(const SparseMatrixd& A);
 
 // Physical memory of the machine (sysconf), bytes; 0 when unknown.

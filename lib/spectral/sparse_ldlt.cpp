@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -18,6 +19,119 @@ namespace foldkit {
 
 using EigenLDLT = Eigen::SimplicialLDLT<SparseMatrixd, Eigen::Lower, Eigen::AMDOrdering<int>>;
 
+namespace {
+
+// Lower triangle of A, diagonal included, column by column (A is
+// column-major, rows ascending in each column).
+void lower_pattern(const SparseMatrixd& A, std::vector<int>& p, std::vector<int>& rows) {
+  const int n = static_cast<int>(A.rows());
+  p.assign(static_cast<std::size_t>(n) + 1, 0);
+  rows.clear();
+  rows.reserve(static_cast<std::size_t>(A.nonZeros() / 2 + n));
+  for (int j = 0; j < n; ++j) {
+    for (SparseMatrixd::InnerIterator it(A, j); it; ++it)
+      if (it.row() >= j) rows.push_back(static_cast<int>(it.row()));
+    p[static_cast<std::size_t>(j) + 1] = static_cast<int>(rows.size());
+  }
+}
+
+#if FOLDKIT_CHOLMOD
+// Simplicial LDL^T (the shifted matrices are indefinite: CHOLMOD's
+// supernodal factorisation is LL^T only), postordered, one ordering tried.
+void start_common(cholmod_common& c, int ordering) {
+  cholmod_start(&c);
+  c.supernodal = CHOLMOD_SIMPLICIAL;
+  c.final_ll = 0;  // keep LDL^T: the matrix may be indefinite
+  c.nmethods = 1;
+  c.method[0].ordering = ordering;
+  c.postorder = 1;
+  c.print = 0;
+  c.error_handler = nullptr;
+}
+
+cholmod_sparse lower_view(int n, std::vector<int>& p, std::vector<int>& rows, double* values) {
+  cholmod_sparse S{};
+  S.nrow = S.ncol = static_cast<std::size_t>(n);
+  S.nzmax = rows.size();
+  S.p = p.data();
+  S.i = rows.data();
+  S.x = values;
+  S.stype = -1;  // lower triangle stored
+  S.itype = CHOLMOD_INT;
+  S.xtype = values ? CHOLMOD_REAL : CHOLMOD_PATTERN;
+  S.dtype = CHOLMOD_DOUBLE;
+  S.sorted = 1;
+  S.packed = 1;
+  return S;
+}
+#endif
+
+}  // namespace
+
+struct SparseLDLTAnalysis::Impl {
+  int n = 0;
+  std::vector<int> p, rows;  // the analysed lower-triangle pattern
+  const char* ordering = "eigen-amd";
+  std::int64_t lnz = 0;
+#if FOLDKIT_CHOLMOD
+  mutable cholmod_common common;
+  cholmod_factor* symbolic = nullptr;
+  ~Impl() {
+    if (symbolic) cholmod_free_factor(&symbolic, &common);
+    cholmod_finish(&common);
+  }
+#endif
+};
+
+SparseLDLTAnalysis::SparseLDLTAnalysis(const SparseMatrixd& A) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.n = static_cast<int>(A.rows());
+  if (A.cols() != m.n) throw Error("LDL^T analysis: matrix is not square");
+  lower_pattern(A, m.p, m.rows);
+#if FOLDKIT_CHOLMOD
+  cholmod_sparse S = lower_view(m.n, m.p, m.rows, nullptr);
+  start_common(m.common, CHOLMOD_METIS);
+  m.ordering = "metis";
+  m.symbolic = cholmod_analyze(&S, &m.common);
+  if (!m.symbolic && m.common.status == CHOLMOD_NOT_INSTALLED) {
+    // CHOLMOD built without its METIS interface.
+    cholmod_finish(&m.common);
+    start_common(m.common, CHOLMOD_AMD);
+    m.ordering = "amd";
+    m.symbolic = cholmod_analyze(&S, &m.common);
+  }
+  if (!m.symbolic)
+    throw Error("CHOLMOD analysis failed (status " + std::to_string(m.common.status) + ")");
+  m.lnz = static_cast<std::int64_t>(m.common.lnz);
+#else
+  // Entries of L from a factorisation of a diagonally dominant matrix of the
+  // same pattern (Eigen does not expose its symbolic column counts).
+  SparseMatrixd D = A;
+  for (int j = 0; j < m.n; ++j) {
+    double off = 0;
+    for (SparseMatrixd::InnerIterator it(D, j); it; ++it)
+      if (it.row() != j) off += std::abs(it.valueRef() = -1.0);
+    D.coeffRef(j, j) = off + 1;
+  }
+  EigenLDLT e(D);
+  if (e.info() != Eigen::Success) throw Error("Eigen SimplicialLDLT analysis failed");
+  m.lnz = static_cast<std::int64_t>(e.matrixL().nestedExpression().nonZeros()) + m.n;
+#endif
+  if (!(m.lnz >= m.n))
+    throw Error("LDL^T analysis gave " + std::to_string(m.lnz) + " factor entries for " +
+                std::to_string(m.n) + " columns");
+}
+
+SparseLDLTAnalysis::~SparseLDLTAnalysis() = default;
+
+std::int64_t SparseLDLTAnalysis::factor_nonzeros() const {
+  return impl_->lnz;
+}
+
+const char* SparseLDLTAnalysis::ordering() const {
+  return impl_->ordering;
+}
+
 struct SparseLDLT::Impl {
   int n = 0, negative = 0;
   std::string failure;
@@ -28,14 +142,7 @@ struct SparseLDLT::Impl {
   cholmod_factor* factor = nullptr;
   mutable cholmod_dense *X = nullptr, *Y = nullptr, *E = nullptr;
   Impl() {
-    cholmod_start(&common);
-    common.supernodal = CHOLMOD_SIMPLICIAL;
-    common.final_ll = 0;  // keep LDL^T: the matrix may be indefinite
-    common.nmethods = 1;
-    common.method[0].ordering = CHOLMOD_AMD;
-    common.postorder = 1;
-    common.print = 0;
-    common.error_handler = nullptr;
+    start_common(common, CHOLMOD_AMD);
   }
   ~Impl() {
     if (factor) cholmod_free_factor(&factor, &common);
@@ -57,10 +164,22 @@ const char* SparseLDLT::backend() {
 }
 
 bool SparseLDLT::factor(const SparseMatrixd& A) {
+  const SparseLDLTAnalysis analysis(A);
+  return factor(A, analysis);
+}
+
+bool SparseLDLT::factor(const SparseMatrixd& A, const SparseLDLTAnalysis& analysis) {
   Impl& m = *impl_;
+  const SparseLDLTAnalysis::Impl& an = analysis.impl();
   m.n = static_cast<int>(A.rows());
   m.negative = 0;
   m.failure.clear();
+  // The factorisation follows the analysed elimination tree: an entry outside
+  // that pattern would silently be dropped.
+  std::vector<int> p, rows;
+  lower_pattern(A, p, rows);
+  if (A.cols() != m.n || m.n != an.n || p != an.p || rows != an.rows)
+    throw Error("LDL^T factorisation: the matrix does not have the analysed sparsity pattern");
   double dmax = 0, dmin = INFINITY;
   auto pivot = [&](double d) {
     if (d < 0) ++m.negative;
@@ -70,24 +189,12 @@ bool SparseLDLT::factor(const SparseMatrixd& A) {
 #if FOLDKIT_CHOLMOD
   m.lower = A.triangularView<Eigen::Lower>();
   m.lower.makeCompressed();
-  cholmod_sparse S;
-  S.nrow = S.ncol = static_cast<std::size_t>(m.n);
-  S.nzmax = static_cast<std::size_t>(m.lower.nonZeros());
-  S.p = m.lower.outerIndexPtr();
-  S.i = m.lower.innerIndexPtr();
-  S.nz = nullptr;
-  S.x = m.lower.valuePtr();
-  S.z = nullptr;
-  S.stype = -1;  // lower triangle stored
-  S.itype = CHOLMOD_INT;
-  S.xtype = CHOLMOD_REAL;
-  S.dtype = CHOLMOD_DOUBLE;
-  S.sorted = 1;
-  S.packed = 1;
+  cholmod_sparse S = lower_view(m.n, p, rows, m.lower.valuePtr());
   if (m.factor) cholmod_free_factor(&m.factor, &m.common);
-  m.factor = cholmod_analyze(&S, &m.common);
+  m.factor = cholmod_copy_factor(an.symbolic, &m.common);
   if (!m.factor)
-    throw Error("CHOLMOD analysis failed (status " + std::to_string(m.common.status) + ")");
+    throw Error("CHOLMOD: cannot copy the symbolic factor (status " +
+                std::to_string(m.common.status) + ")");
   if (!cholmod_factorize(&S, m.factor, &m.common) || m.common.status != CHOLMOD_OK ||
       m.factor->minor < m.factor->n) {
     m.failure = "CHOLMOD status " + std::to_string(m.common.status) + ", breakdown at column " +
@@ -95,9 +202,9 @@ bool SparseLDLT::factor(const SparseMatrixd& A) {
     return false;
   }
   // Simplicial LDL^T: D sits at the head of each column of L.
-  const int* p = static_cast<const int*>(m.factor->p);
+  const int* fp = static_cast<const int*>(m.factor->p);
   const double* x = static_cast<const double*>(m.factor->x);
-  for (int j = 0; j < m.n; ++j) pivot(x[p[j]]);
+  for (int j = 0; j < m.n; ++j) pivot(x[fp[j]]);
 #else
   m.eig = std::make_unique<EigenLDLT>();
   m.eig->compute(A);

@@ -28,11 +28,16 @@ SparseMatrixd from_pattern(int n, const std::vector<std::pair<int, int>>& edges)
 
 TEST(LdltFactorNonzeros, ClosedForms) {
   const int n = 50;
-  // Path (tridiagonal): no fill in any elimination order AMD picks for it,
-  // L holds the diagonal and one subdiagonal entry per column but the last.
+  // Path: eliminating any vertex of a path leaves a path, so each column of
+  // L has at most two entries below the diagonal and the last none, the one
+  // before it at most one: between 2n - 1 (no fill, the order along the path)
+  // and 3n - 3 (the nested dissection METIS picks fills some).
   std::vector<std::pair<int, int>> path;
   for (int i = 0; i + 1 < n; ++i) path.emplace_back(i, i + 1);
-  EXPECT_EQ(ldlt_factor_nonzeros(from_pattern(n, path)), 2 * n - 1);
+  EXPECT_GE(ldlt_factor_nonzeros(from_pattern(n, path)), 2 * n - 1);
+  EXPECT_LE(ldlt_factor_nonzeros(from_pattern(n, path)), 3 * n - 3);
+  // No off-diagonal entries: the diagonal alone.
+  EXPECT_EQ(ldlt_factor_nonzeros(from_pattern(n, {})), n);
   // Star: the hub eliminated last (minimum degree) gives no fill: 2n - 1;
   // eliminated first it would fill the whole matrix.
   std::vector<std::pair<int, int>> star;
@@ -43,6 +48,13 @@ TEST(LdltFactorNonzeros, ClosedForms) {
   for (int i = 0; i < 12; ++i)
     for (int j = i + 1; j < 12; ++j) all.emplace_back(i, j);
   EXPECT_EQ(ldlt_factor_nonzeros(from_pattern(12, all)), 12 * 13 / 2);
+  // Two dense blocks of 7 and 5: no elimination order fills between them.
+  std::vector<std::pair<int, int>> blocks;
+  for (int i = 0; i < 7; ++i)
+    for (int j = i + 1; j < 7; ++j) blocks.emplace_back(i, j);
+  for (int i = 7; i < 12; ++i)
+    for (int j = i + 1; j < 12; ++j) blocks.emplace_back(i, j);
+  EXPECT_EQ(ldlt_factor_nonzeros(from_pattern(12, blocks)), 7 * 8 / 2 + 5 * 6 / 2);
 }
 
 TEST(SpangyMemory, Structure) {
