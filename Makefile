@@ -38,11 +38,12 @@ BENCH_SRC:= $(wildcard tests/bench/*.cpp)
 BENCHES  := $(BENCH_SRC:tests/bench/%.cpp=$(BUILD)/bench/%)
 BENCH_OBJ:= $(BENCH_SRC:%.cpp=$(BUILD)/%.o)
 # make demo builds only the tools pipelines/demo.mk runs (every $(BIN)/<tool>
-# it names) and the library objects they need (scripts/lib-sources.sh, the
-# closure of their includes), into an archive of its own so that the full
-# $(LIBA) never lacks an object: 9 of 17 tools, 67 of 86 library objects
-# (results/demo/BUILD.md). Recursive (=): evaluated only by make demo.
-DEMO_TOOLS    = $(sort $(patsubst $$(BIN)/%,%,$(shell grep -o '$$(BIN)/[a-z0-9-]*' pipelines/demo.mk)))
+# it or common.mk names) and the library objects they need
+# (scripts/lib-sources.sh, the closure of their includes), into an archive
+# of its own so that the full $(LIBA) never lacks an object: 9 of 17 tools,
+# 67 of 86 library objects (results/demo/BUILD.md). Recursive (=):
+# evaluated only by make demo.
+DEMO_TOOLS    = $(sort $(patsubst $$(BIN)/%,%,$(shell grep -ho '$$(BIN)/[a-z0-9-]*' pipelines/demo.mk pipelines/common.mk)))
 DEMO_LIB_SRC  = $(shell scripts/lib-sources.sh $(DEMO_TOOLS:%=tools/%.cpp))
 # `$(call timed,WHAT) COMMAND`: runs COMMAND and prints its wall and CPU time
 # (user + sys, the figure that stays put on a loaded machine).
