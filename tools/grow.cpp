@@ -26,6 +26,7 @@ struct Options {
   std::string input, output, log, report;
   double to_ga = 0;
   int log_every = 100;
+  int max_substep_level = kMaxSubstepLevel;
   bool override_params = false;
   // Option values in the units users type (mm for thicknesses).
   double thickness_mm = 2.48, thickening_mm = 0.3;
@@ -88,7 +89,8 @@ std::ofstream open_log() {
   if (opt.log.empty()) return log;
   log.open(opt.log);
   if (!log) throw Error("cannot open log file '" + opt.log + "'");
-  log << "step,t,GA,kinetic_energy,elastic_energy,max_displacement,inverted_tets,contact_pairs\n";
+  log << "step,t,GA,kinetic_energy,elastic_energy,max_displacement,inverted_tets,contact_pairs,"
+         "substep_level\n";
   return log;
 }
 
@@ -102,9 +104,9 @@ double integrate(Simulation& sim, long long n0, long long n1, std::ofstream& log
     const bool want_log = log.is_open() && n % opt.log_every == 0;
     sim.advance(want_log ? &row : nullptr);
     if (want_log) {
-      std::snprintf(line, sizeof line, "%lld,%.17g,%.10g,%.10g,%.10g,%.10g,%ld,%zu\n", row.step,
+      std::snprintf(line, sizeof line, "%lld,%.17g,%.10g,%.10g,%.10g,%.10g,%ld,%zu,%d\n", row.step,
                     row.t, row.ga, row.kinetic, row.elastic, row.max_displacement, row.inverted,
-                    row.contact_pairs);
+                    row.contact_pairs, row.substep_level);
       log << line << std::flush;
     }
     const long long done = n + 1 - n0;
@@ -139,7 +141,10 @@ ToolSpec spec() {
       "up, given the mesh's thinnest tet and node, is refused (exit 1, naming them); on the first "
       "segment grow warns for a dt-scale above the stable one estimated from the thinnest "
       "tet and node, for an initial thickness below 0.5 mesh spacings, and for a contact "
-      "stiffness below 1 or times dt-scale^2 above 300. Surface pairs already closer than "
+      "stiffness below 1 or times dt-scale^2 above 300. A base step whose nodes would move "
+      "more than half the 0.1 a guard is split into 2^k sub-steps (decided from the state "
+      "alone, so threads and segments keep the bytes; outputs stay on the base grid; at most "
+      "--max-substep-level levels). Surface pairs already closer than "
       "the contact distance in the reference state (touching sulcal walls, fine patches of a "
       "coarse mesh) keep their rest gap as contact distance and exert no force at rest "
       "(docs/design.md section 4.7).",
@@ -193,11 +198,17 @@ void usage(CLI::App& app) {
                "allow options that differ from the parameters stored in the state");
   add_output(app, "--log", opt.log,
              "CSV of step, t, GA, kinetic and elastic energy, max displacement, inverted "
-             "tets, contact pairs (written as the run goes)");
+             "tets, contact pairs, sub-step level (written as the run goes)");
   add_output(app, "--report", opt.report,
              "JSON summary of the segment: GA and steps from/to, dt, tets, nodes, wall "
              "seconds, ns per tet-step, inverted tets, thinnest tet and node (over a), "
-             "estimated stable dt-scale and refusal bound (written after the state)");
+             "estimated stable dt-scale and refusal bound, sub-stepping counts (written after the "
+             "state)");
+  app.add_option("--max-substep-level", opt.max_substep_level,
+                 "deepest sub-step level k (dt / 2^k) a fast base step may be split to; 0 "
+                 "takes every step whole")
+      ->check(CLI::Range(0, kMaxSubstepLevel))
+      ->capture_default_str();
   app.add_option("--log-every", opt.log_every, "log every N global steps")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -225,6 +236,7 @@ void run() {
 
   const double ga_from = s.ga;
   Simulation sim(s, n0);
+  sim.set_max_substep_level(opt.max_substep_level);
   std::ofstream log = open_log();
   const long long total = n1 - n0;
   info("GA " + num(s.ga) + " -> " + num(opt.to_ga) + ": steps " + std::to_string(n0) + " -> " +
@@ -243,10 +255,17 @@ void run() {
                 ns_per_tet_step(secs, total, sim.num_tets()), inverted);
   bar.finish(line);
   if (inverted > 0) warn(std::to_string(inverted) + " tets are inverted in the output state");
+  const SubstepStats& sub = sim.substep_stats();
+  if (sub.substepped_steps > 0)
+    info(std::to_string(sub.substepped_steps) + " base steps sub-stepped (" +
+         std::to_string(sub.substeps) + " sub-steps, deepest level " +
+         std::to_string(sub.deepest_level) + ", dt/" + std::to_string(1 << sub.deepest_level) +
+         ") between steps " + std::to_string(sub.first_step) + " and " +
+         std::to_string(sub.last_step));
   if (!opt.report.empty()) {
-    const GrowSegment g{opt.input, opt.output, ga_from,        opt.to_ga,      n0,
-                        n1,        dt,         s.mesh_spacing, sim.num_tets(), sim.num_points(),
-                        secs,      inverted,   stability};
+    const GrowSegment g{
+        opt.input,      opt.output,     ga_from,          opt.to_ga, n0,       n1,        dt,
+        s.mesh_spacing, sim.num_tets(), sim.num_points(), secs,      inverted, stability, sub};
     write_file_atomic(opt.report, grow_report(g).dump(2) + "\n");
   }
 }

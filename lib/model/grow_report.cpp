@@ -1,5 +1,7 @@
 #include "model/grow_report.hpp"
 
+#include "model/growth_schedule.hpp"
+
 namespace foldkit {
 
 double ns_per_tet_step(double wall_s, long long steps, Eigen::Index tets) {
@@ -28,6 +30,21 @@ nlohmann::ordered_json grow_report(const GrowSegment& g) {
   j["min_nodal_length_over_a"] = g.stability.min_nodal_length_over_a;
   j["dt_scale_estimate"] = g.stability.estimate;
   j["dt_scale_bound"] = g.stability.bound;
+  const SubstepStats& u = g.substeps;
+  j["substepped_steps"] = u.substepped_steps;
+  j["substeps"] = u.substeps;
+  j["substep_level_max"] = u.deepest_level;
+  auto ga = [&](long long n) -> nlohmann::ordered_json {
+    if (n < 0) return nullptr;
+    const double t = static_cast<double>(n) * g.dt;
+    return t >= 0.0 && t <= t_of_ga(kGaMax) ? nlohmann::ordered_json(ga_of_t(t)) : nullptr;
+  };
+  j["substep_GA_first"] = ga(u.first_step);
+  j["substep_GA_last"] = ga(u.last_step);
+  j["substep_deformed_level_max"] = u.deepest_deformed_level;
+  j["deformed_bound_ratio_min"] = u.min_bound_ratio;
+  j["max_base_step_displacement_over_a"] =
+      g.mesh_spacing > 0 ? u.max_base_displacement / g.mesh_spacing : 0.0;
   return j;
 }
 

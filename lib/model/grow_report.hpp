@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "model/simulation.hpp"
 #include "model/stability_check.hpp"
 
 namespace foldkit {
@@ -19,13 +20,17 @@ struct GrowSegment {
   double wall_s = 0;          // wall time of the time loop, s
   long inverted_tets = 0;     // in the output state
   StabilityReport stability;  // its numbers (not its messages) are reported
+  SubstepStats substeps;      // docs/design.md section 4.8
 };
 
 // Keys in this order: input, output, GA_from, GA_to, step_from, step_to,
 // steps (step_to - step_from), dt, mesh_spacing, tets, nodes, wall_s,
 // ns_per_tet_step (1e9 wall_s / (steps tets), 0 for no steps),
 // inverted_tets, min_altitude_over_a, min_nodal_length_over_a,
-// dt_scale_estimate, dt_scale_bound.
+// dt_scale_estimate, dt_scale_bound, substepped_steps, substeps,
+// substep_level_max, substep_GA_first and substep_GA_last (GA of the first
+// and last sub-stepped base step, null when none), substep_deformed_level_max,
+// deformed_bound_ratio_min (substep.hpp), max_base_step_displacement_over_a.
 nlohmann::ordered_json grow_report(const GrowSegment& g);
 
 // 1e9 wall_s / (steps tets), 0 when there is no tet-step (grow's summary line too).

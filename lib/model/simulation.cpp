@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "mesh/boundary.hpp"
 #include "model/growth_schedule.hpp"
+#include "model/tet_stability.hpp"
 
 namespace foldkit {
 
@@ -106,10 +107,8 @@ void Simulation::fail(const std::string& quantity, double value, double limit) c
   throw Error(buf);
 }
 
-void Simulation::advance(StepLog* log) {
-  const double t = time();
-  double energy = 0.0;
-  const long inverted = body_.forces(x_, t, f_, log ? &energy : nullptr);
+long Simulation::compute_forces(double t, double* energy) {
+  const long inverted = body_.forces(x_, t, f_, energy);
   const double inv_limit = kMaxInvertedFraction * static_cast<double>(body_.num_tets());
   if (static_cast<double>(inverted) > inv_limit)
     fail("inverted elements (det <= 0)", static_cast<double>(inverted), inv_limit);
@@ -121,27 +120,25 @@ void Simulation::advance(StepLog* log) {
     for (std::size_t i = 0; i < vn.size(); ++i) mass_[i] = p_.density * vn[i];
     contact_->add_forces(x_, f_, mass_, kContactReferenceVolume * p_.density * a_ * a_ * a_);
   }
+  return inverted;
+}
+
+double Simulation::predicted_displacement(double h) const {
+  return step_displacement(v_.data(), f_.data(), body_.nodal_volume0(),
+                           vmask_.rows() > 0 ? vmask_.data() : nullptr, p_.density, p_.damping, h);
+}
+
+double Simulation::move_nodes(double h, double* kinetic) {
   const std::vector<double>& vn0 = body_.nodal_volume0();
   const int nv = static_cast<int>(x_.rows());
-  if (log) {
-    double md2 = 0.0;
-    for (int i = 0; i < nv; ++i) md2 = std::max(md2, (x_.row(i) - X_.row(i)).squaredNorm());
-    log->step = step_;
-    log->t = t;
-    log->ga = (t <= t_of_ga(kGaMax)) ? ga_of_t(t) : NAN;
-    log->elastic = energy;
-    log->max_displacement = std::sqrt(md2);
-    log->inverted = inverted;
-    log->contact_pairs = contact_ ? contact_->active_pairs(x_) : 0;
-  }
-  const double gamma = p_.damping, rho = p_.density, dt = dt_;
+  const double gamma = p_.damping, rho = p_.density, dt = h;
   double* xp = x_.data();
   double* vp = v_.data();
   const double* fp = f_.data();
   double vmax2 = 0.0;
   const bool par = nv >= kParallelMinNodes;
-  if (log) ke_.assign(nv, 0.0);
-  double* kep = log ? ke_.data() : nullptr;
+  if (kinetic) ke_.assign(nv, 0.0);
+  double* kep = kinetic ? ke_.data() : nullptr;
   // Boundary conditions: masked velocity components stay 0 (so do positions).
   const double* mk = vmask_.rows() > 0 ? vmask_.data() : nullptr;
 #pragma omp parallel for schedule(static) reduction(max : vmax2) if (par)
@@ -161,14 +158,91 @@ void Simulation::advance(StepLog* log) {
     // NaN fails every comparison: keep it visible to the max.
     vmax2 = (s > vmax2 || s != s) ? (s != s ? INFINITY : s) : vmax2;
   }
-  if (log) {
+  if (kinetic) {
     double ke = 0.0;
     for (int i = 0; i < nv; ++i) ke += ke_[i];
-    log->kinetic = ke;
+    *kinetic = ke;
   }
+  return std::sqrt(vmax2) * dt;
+}
+
+void Simulation::set_max_substep_level(int level) {
+  if (level < 0 || level > kMaxSubstepLevel)
+    throw Error("sub-step level cap " + std::to_string(level) + " is outside [0, " +
+                std::to_string(kMaxSubstepLevel) + "]");
+  max_level_ = level;
+}
+
+double Simulation::deformed_bound_ratio() {
+  if (!(bound_ref_ > 0)) bound_ref_ = dt_scale_bounds(tet_stability(X_, tets_), a_, p_).refuse;
+  const double now = dt_scale_bounds(tet_stability(x_, tets_, true), a_, p_).refuse;
+  return now / bound_ref_;
+}
+
+void Simulation::advance(StepLog* log) {
+  const double t = time();
+  double energy = 0.0;
+  const long inverted = compute_forces(t, log ? &energy : nullptr);
+  const int nv = static_cast<int>(x_.rows());
+  if (log) {
+    double md2 = 0.0;
+    for (int i = 0; i < nv; ++i) md2 = std::max(md2, (x_.row(i) - X_.row(i)).squaredNorm());
+    log->step = step_;
+    log->t = t;
+    log->ga = (t <= t_of_ga(kGaMax)) ? ga_of_t(t) : NAN;
+    log->elastic = energy;
+    log->max_displacement = std::sqrt(md2);
+    log->inverted = inverted;
+    log->contact_pairs = contact_ ? contact_->active_pairs(x_) : 0;
+    log->substep_level = 0;
+  }
+  const double limit = kMaxStepFraction * a_;
+  const SubstepRule rule{kSubstepTrigger * limit, kSubstepTarget * limit, max_level_};
+  // The whole base step's displacement decides (NaN: taken whole, and fails).
+  const double whole = max_level_ > 0 ? predicted_displacement(dt_) : 0.0;
+  if (max_level_ > 0) stats_.max_base_displacement = std::max(stats_.max_base_displacement, whole);
+  if (!(whole > rule.trigger)) {
+    const double moved = move_nodes(dt_, log ? &log->kinetic : nullptr);
+    ++step_;
+    if (!(moved <= limit)) fail("largest node displacement in one step", moved, limit);
+    return;
+  }
+  // Sub-steps: positions within the base step in units of dt / 2^kMaxSubstepLevel.
+  constexpr long long kUnits = 1LL << kMaxSubstepLevel;
+  const double ratio = deformed_bound_ratio();
+  stats_.min_bound_ratio = std::min(stats_.min_bound_ratio, ratio);
+  const int floor_level = deformed_level(1.0, ratio, max_level_);
+  stats_.deepest_deformed_level = std::max(stats_.deepest_deformed_level, floor_level);
+  auto predicted = [&](int k) { return predicted_displacement(std::ldexp(dt_, -k)); };
+  int level = std::max(1, substep_level(floor_level, predicted, rule));
+  long long pos = 0, count = 0;
+  int deepest = level;
+  for (;;) {
+    const double h = std::ldexp(dt_, -level);
+    const double moved = move_nodes(h, (log && pos == 0) ? &log->kinetic : nullptr);
+    ++count;
+    pos += kUnits >> level;
+    if (!(moved <= limit)) {
+      ++step_;  // as a whole step's failure: named by the step it did not reach
+      char what[160];
+      std::snprintf(what, sizeof what,
+                    "largest node displacement in one sub-step of dt/%lld (the deepest level, "
+                    "%d)",
+                    1LL << level, level);
+      fail(what, moved, limit);
+    }
+    if (pos == kUnits) break;
+    compute_forces((static_cast<double>(step_) + static_cast<double>(pos) / kUnits) * dt_, nullptr);
+    level = substep_level(level, predicted, rule);
+    deepest = std::max(deepest, level);
+  }
+  ++stats_.substepped_steps;
+  stats_.substeps += count;
+  stats_.deepest_level = std::max(stats_.deepest_level, deepest);
+  if (stats_.first_step < 0) stats_.first_step = step_;
+  stats_.last_step = step_;
+  if (log) log->substep_level = deepest;
   ++step_;
-  const double moved = std::sqrt(vmax2) * dt, limit = kMaxStepFraction * a_;
-  if (!(moved <= limit)) fail("largest node displacement in one step", moved, limit);
 }
 
 long Simulation::inverted_now() const {

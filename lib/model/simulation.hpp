@@ -17,8 +17,14 @@
 //
 // dt = 0.05 dt_scale sqrt(rho a^2 / K), a the mesh spacing.
 //
+// Adaptive sub-steps (substep.hpp, docs/design.md section 4.8): a base step
+// whose nodes would move more than kSubstepTrigger of the guard is split into
+// 2^k sub-steps of dt / 2^k (each the scheme above at t = (n + j / 2^k) dt),
+// decided from the state alone; outputs stay on the base grid.
+//
 // Failure is loud (Error, nothing written): a non-finite velocity, a node
-// moving more than kMaxStepFraction a in one step (explicit integration
+// moving more than kMaxStepFraction a in one (sub-)step at the deepest
+// allowed sub-step level (explicit integration
 // unstable: no stable run moves a node beyond a tenth of a mesh spacing per
 // step, since dt keeps the sound speed at about 0.056 a per step), or more
 // than kMaxInvertedFraction of the tets with non-positive volume.
@@ -35,6 +41,7 @@
 #include "model/contact.hpp"
 #include "model/elastic_body.hpp"
 #include "model/state.hpp"
+#include "model/substep.hpp"
 
 namespace foldkit {
 
@@ -57,6 +64,24 @@ struct StepLog {
   double max_displacement = 0;    // max |x - X|, model units
   long inverted = 0;              // tets with det <= 0
   std::size_t contact_pairs = 0;  // node-triangle pairs closer than hc
+  // Deepest sub-step level of this base step (0: taken whole, k: dt / 2^k);
+  // known after the step.
+  int substep_level = 0;
+};
+
+// Sub-stepping over a Simulation's life (grow --report).
+struct SubstepStats {
+  long long substepped_steps = 0;             // base steps split into sub-steps
+  long long substeps = 0;                     // sub-steps taken in those base steps
+  int deepest_level = 0;                      // deepest level used (0: none)
+  int deepest_deformed_level = 0;             // deepest level the deformed mesh asked for
+  long long first_step = -1, last_step = -1;  // first and last sub-stepped base step
+  // Smallest ratio of the deformed mesh's refusal bound to the reference's,
+  // over the base steps that evaluated it (1 when none did).
+  double min_bound_ratio = 1.0;
+  // Largest displacement a whole base step made or would have made (the
+  // prediction that decides), model units.
+  double max_base_displacement = 0.0;
 };
 
 class Simulation {
@@ -71,9 +96,17 @@ class Simulation {
   Eigen::Index num_tets() const { return body_.num_tets(); }
   Eigen::Index num_points() const { return body_.num_points(); }
 
-  // One step. When log is not null it receives the diagnostics of the
-  // state before the step (costs an energy sum and a kinetic-energy sum).
+  // One base step (sub-stepped when needed). When log is not null it
+  // receives the diagnostics of the state before the step (costs an energy
+  // sum and a kinetic-energy sum) and the step's sub-step level.
   void advance(StepLog* log = nullptr);
+
+  // Deepest sub-step level allowed, 0 ... kMaxSubstepLevel (default the
+  // latter); 0 takes every base step whole, as before sub-stepping existed.
+  // A base step that needs a deeper level runs at this one and fails when a
+  // sub-step moves a node beyond the guard.
+  void set_max_substep_level(int level);
+  const SubstepStats& substep_stats() const { return stats_; }
 
   // Tets with non-positive current volume now.
   long inverted_now() const;
@@ -84,6 +117,15 @@ class Simulation {
 
  private:
   void fail(const std::string& quantity, double value, double limit) const;
+  // f_ at positions x_ and time t (elastic, contact, midplane); checks the
+  // inverted fraction. energy: as ElasticBody::forces.
+  long compute_forces(double t, double* energy);
+  // Kick and drift of every node by h; returns the largest displacement.
+  double move_nodes(double h, double* kinetic);
+  // Predicted largest displacement of a step of h from the current state.
+  double predicted_displacement(double h) const;
+  // grow's refusal bound of the current (deformed) mesh over the reference's.
+  double deformed_bound_ratio();
 
   ModelParams p_;
   double dt_, a_;
@@ -97,6 +139,9 @@ class Simulation {
   std::unique_ptr<Contact> contact_;
   std::vector<double> ke_;
   std::vector<double> mass_;  // #V node masses rho Vn0(t), for the contact stiffness bound
+  int max_level_ = kMaxSubstepLevel;
+  double bound_ref_ = 0;  // refusal bound of the reference mesh, computed when first needed
+  SubstepStats stats_;
 };
 
 }  // namespace foldkit

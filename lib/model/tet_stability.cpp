@@ -11,7 +11,7 @@
 
 namespace foldkit {
 
-TetStability tet_stability(const Points& X, const Tets& T) {
+TetStability tet_stability(const Points& X, const Tets& T, bool skip_nonpositive) {
   if (T.rows() == 0) throw Error("tet stability: no tetrahedra");
   constexpr double inf = std::numeric_limits<double>::infinity();
   TetStability r;
@@ -30,6 +30,11 @@ TetStability tet_stability(const Points& X, const Tets& T) {
       p[k] = X.row(i).transpose();
     }
     const double vol = (p[1] - p[0]).dot((p[2] - p[0]).cross(p[3] - p[0])) / 6.0;
+    if (skip_nonpositive && !(vol > 0)) {
+      ++r.nonpositive;
+      r.min_volume = std::min(r.min_volume, vol);
+      continue;
+    }
     double area[4], amax = 0;
     for (int k = 0; k < 4; ++k) {
       const auto& f = kFace[k];  // the face opposite vertex k

@@ -62,8 +62,12 @@ struct TetStability {
 // One pass over the tets, in order, and one over the nodes (deterministic).
 // Nodes used by no tet are skipped; a flat or inverted tet gives altitude
 // and nodal length 0. Throws Error when T is empty or an index is out of
-// range.
-TetStability tet_stability(const Points& X, const Tets& T);
+// range. skip_nonpositive (for a deformed mesh, X = current positions):
+// tets with volume <= 0 are counted in `nonpositive` and otherwise ignored,
+// since the inversion-safe branch gives them a restoring force of bounded
+// slope (docs/design.md section 4.6), not the unbounded stiffness of a flat
+// tet in this estimate.
+TetStability tet_stability(const Points& X, const Tets& T, bool skip_nonpositive = false);
 
 // The dt-scale at which grow's dt equals the CFL limit h / c of a length h
 // (model units) in a mesh of spacing a (model units).

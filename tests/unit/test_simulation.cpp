@@ -142,6 +142,7 @@ TEST(Simulation, HugeTimeStepFailsLoudly) {
   State s = box(4, 0.1, 5, 0.05);
   s.params.dt_scale = 50.0;
   Simulation sim(s, 0);
+  sim.set_max_substep_level(0);  // every step whole
   try {
     for (int i = 0; i < 1000; ++i) sim.advance();
     FAIL() << "no failure detected";
@@ -151,6 +152,101 @@ TEST(Simulation, HugeTimeStepFailsLoudly) {
     EXPECT_NE(m.find("GA "), std::string::npos) << m;
     EXPECT_NE(m.find("limit"), std::string::npos) << m;
   }
+}
+
+// The same scene completes when base steps may be split: sub-steps where the
+// motion is fast, outputs on the base grid, and a cap that still fails.
+TEST(Simulation, SubstepsRescueAFastScene) {
+  State s = box(4, 0.1, 5, 0.05);
+  s.params.dt_scale = 50.0;
+  Simulation sim(s, 0);
+  StepLog log;
+  int deepest_logged = 0;
+  for (int i = 0; i < 1000; ++i) {
+    sim.advance(&log);
+    EXPECT_EQ(log.step, i);
+    deepest_logged = std::max(deepest_logged, log.substep_level);
+  }
+  EXPECT_EQ(sim.step(), 1000);
+  EXPECT_EQ(sim.time(), 1000 * sim.dt());
+  const SubstepStats& u = sim.substep_stats();
+  EXPECT_GT(u.substepped_steps, 0);
+  EXPECT_LT(u.substepped_steps, 1000);
+  EXPECT_GE(u.deepest_level, 1);
+  EXPECT_EQ(u.deepest_level, deepest_logged);
+  EXPECT_GE(u.substeps, 2 * u.substepped_steps);
+  EXPECT_GE(u.first_step, 0);
+  EXPECT_LE(u.first_step, u.last_step);
+  EXPECT_GT(u.max_base_displacement, kSubstepTrigger * kMaxStepFraction * s.mesh_spacing);
+  State out = s;
+  sim.store(out);
+  EXPECT_EQ(out.step, 1000);
+  for (Eigen::Index i = 0; i < out.x.size(); ++i) ASSERT_TRUE(std::isfinite(out.x.data()[i]));
+
+  Simulation capped(s, 0);
+  capped.set_max_substep_level(1);
+  try {
+    for (int i = 0; i < 1000; ++i) capped.advance();
+    FAIL() << "no failure at sub-step level cap 1";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("numerical failure at step"), std::string::npos) << m;
+    EXPECT_NE(m.find("sub-step of dt/2 (the deepest level, 1)"), std::string::npos) << m;
+  }
+  EXPECT_THROW(capped.set_max_substep_level(kMaxSubstepLevel + 1), Error);
+  EXPECT_THROW(capped.set_max_substep_level(-1), Error);
+}
+
+// Sub-stepped runs keep the bytes across thread counts (2197 nodes: above
+// every parallel threshold) and across a split into segments in the middle
+// of the sub-stepped stretch.
+TEST(Simulation, SubstepsKeepTheBytes) {
+  State s = box(12, 0.05, 3, 0.02);
+  s.params.alpha = 0.0;  // the jittered box relaxes, faster than dt resolves
+  s.params.dt_scale = 16.0;
+  const int n = 24;
+  State one = s, two = s, half = s, rest = s;
+  const int saved = omp_get_max_threads();
+  long long first = -1, last = -1, count = 0;
+  int deepest = 0;
+  omp_set_num_threads(1);
+  {
+    Simulation sim(s, 0);
+    for (int i = 0; i < n; ++i) sim.advance();
+    sim.store(one);
+    first = sim.substep_stats().first_step;
+    last = sim.substep_stats().last_step;
+    count = sim.substep_stats().substepped_steps;
+    deepest = sim.substep_stats().deepest_level;
+    ASSERT_GT(sim.substep_stats().substepped_steps, 1);
+  }
+  omp_set_num_threads(2);
+  {
+    Simulation sim(s, 0);
+    for (int i = 0; i < n; ++i) sim.advance();
+    sim.store(two);
+  }
+  const long long cut = (first + last) / 2 + 1;
+  {
+    Simulation sim(s, 0);
+    for (long long i = 0; i < cut; ++i) sim.advance();
+    sim.store(half);
+  }
+  {
+    Simulation sim(half, half.step);
+    for (long long i = cut; i < n; ++i) sim.advance();
+    sim.store(rest);
+  }
+  omp_set_num_threads(saved);
+  EXPECT_TRUE(same_bytes(one.x, two.x));
+  EXPECT_TRUE(same_bytes(one.v, two.v));
+  EXPECT_TRUE(same_bytes(one.contact_anchor, two.contact_anchor));
+  EXPECT_EQ(rest.step, n);
+  EXPECT_TRUE(same_bytes(rest.x, one.x));
+  EXPECT_TRUE(same_bytes(rest.v, one.v));
+  EXPECT_TRUE(same_bytes(rest.contact_anchor, one.contact_anchor));
+  std::printf("sub-stepped base steps from %lld to %lld (%lld, level %d), cut at %lld\n", first,
+              last, count, deepest, cut);
 }
 
 // The first step of s must stop with a numerical failure whose message

@@ -61,6 +61,31 @@ TEST(TetStability, WorstOfTwoAndBadIndex) {
   EXPECT_THROW(tet_stability(X, Tets(0, 4)), Error);
 }
 
+// A deformed mesh: an inverted tet is counted and otherwise ignored, so the
+// thin tet beside it decides; nodes used only by the inverted tet are skipped.
+TEST(TetStability, DeformedMeshSkipsInvertedTets) {
+  Points X(6, 3);
+  X.topRows(4) = regular();
+  X.row(4) << 0.5, std::sqrt(3.0) / 6, -0.01;  // thin tet 1 below the base (altitude 0.01)
+  X.row(5) << 0.5, std::sqrt(3.0) / 6, -0.5;   // tet 2 (0, 1, 2, 5) is inverted
+  Tets T(3, 4);
+  T << 0, 1, 2, 3, 0, 2, 1, 4, 0, 1, 2, 5;
+  const TetStability all = tet_stability(X, T);
+  EXPECT_EQ(all.min_altitude, 0.0);
+  EXPECT_EQ(all.worst_tet, 2);
+  EXPECT_EQ(all.min_nodal_length, 0.0);
+  const TetStability s = tet_stability(X, T, true);
+  EXPECT_EQ(s.nonpositive, 1);
+  EXPECT_EQ(s.worst_tet, 1);
+  EXPECT_NEAR(s.min_altitude, 0.01, 1e-12);
+  EXPECT_LT(s.min_volume, 0.0);
+  // The same as the mesh without tet 2 (node 5 unused).
+  const TetStability two = tet_stability(X, T.topRows(2));
+  EXPECT_EQ(s.min_nodal_length, two.min_nodal_length);
+  EXPECT_EQ(s.worst_node, two.worst_node);
+  EXPECT_GT(s.min_nodal_length, 0.0);
+}
+
 TEST(TetStability, CflDtScale) {
   ModelParams p;  // K 5, mu_white 1.167 > mu_grey 1
   // dt = 0.05 s sqrt(rho / K) a equals h / sqrt((K + 4/3 mu) / rho) at
