@@ -128,12 +128,16 @@ double Simulation::predicted_displacement(double h) const {
                            vmask_.rows() > 0 ? vmask_.data() : nullptr, p_.density, p_.damping, h);
 }
 
-double Simulation::move_nodes(double h, double* kinetic) {
+double Simulation::move_nodes(double h, double* kinetic, Points& x_out, Points& v_out) {
   const std::vector<double>& vn0 = body_.nodal_volume0();
   const int nv = static_cast<int>(x_.rows());
   const double gamma = p_.damping, rho = p_.density, dt = h;
-  double* xp = x_.data();
-  double* vp = v_.data();
+  x_out.resize(x_.rows(), 3);
+  v_out.resize(v_.rows(), 3);
+  const double* xi = x_.data();
+  const double* vi = v_.data();
+  double* xp = x_out.data();
+  double* vp = v_out.data();
   const double* fp = f_.data();
   double vmax2 = 0.0;
   const bool par = nv >= kParallelMinNodes;
@@ -146,13 +150,13 @@ double Simulation::move_nodes(double h, double* kinetic) {
     const double V0 = vn0[i], inv_m = 1.0 / (rho * V0);
     double s = 0.0;
     for (int c = 0; c < 3; ++c) {
-      const double v0 = vp[3 * i + c];
+      const double v0 = vi[3 * i + c];
       const double f = fp[3 * i + c] - gamma * V0 * v0;
       double v = v0 + f * inv_m * dt;
       if (mk) v *= mk[3 * i + c];
       if (kep) kep[i] += 0.5 * rho * V0 * v0 * v;
       vp[3 * i + c] = v;
-      xp[3 * i + c] += v * dt;
+      xp[3 * i + c] = xi[3 * i + c] + v * dt;
       s += v * v;
     }
     // NaN fails every comparison: keep it visible to the max.
@@ -198,13 +202,15 @@ void Simulation::advance(StepLog* log) {
   }
   const double limit = kMaxStepFraction * a_;
   const SubstepRule rule{kSubstepTrigger * limit, kSubstepTarget * limit, max_level_};
-  // The whole base step's displacement decides (NaN: taken whole, and fails).
-  const double whole = max_level_ > 0 ? predicted_displacement(dt_) : 0.0;
+  // The whole base step is computed into spare arrays; its displacement
+  // decides whether it is kept (NaN: kept, and fails).
+  const double whole = move_nodes(dt_, log ? &log->kinetic : nullptr, x_next_, v_next_);
   if (max_level_ > 0) stats_.max_base_displacement = std::max(stats_.max_base_displacement, whole);
-  if (!(whole > rule.trigger)) {
-    const double moved = move_nodes(dt_, log ? &log->kinetic : nullptr);
+  if (max_level_ == 0 || !(whole > rule.trigger)) {
+    x_.swap(x_next_);
+    v_.swap(v_next_);
     ++step_;
-    if (!(moved <= limit)) fail("largest node displacement in one step", moved, limit);
+    if (!(whole <= limit)) fail("largest node displacement in one step", whole, limit);
     return;
   }
   // Sub-steps: positions within the base step in units of dt / 2^kMaxSubstepLevel.
@@ -219,7 +225,7 @@ void Simulation::advance(StepLog* log) {
   int deepest = level;
   for (;;) {
     const double h = std::ldexp(dt_, -level);
-    const double moved = move_nodes(h, (log && pos == 0) ? &log->kinetic : nullptr);
+    const double moved = move_nodes(h, (log && pos == 0) ? &log->kinetic : nullptr, x_, v_);
     ++count;
     pos += kUnits >> level;
     if (!(moved <= limit)) {

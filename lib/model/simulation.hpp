@@ -120,8 +120,9 @@ class Simulation {
   // f_ at positions x_ and time t (elastic, contact, midplane); checks the
   // inverted fraction. energy: as ElasticBody::forces.
   long compute_forces(double t, double* energy);
-  // Kick and drift of every node by h; returns the largest displacement.
-  double move_nodes(double h, double* kinetic);
+  // Kick and drift of every node by h from x_, v_ into x_out, v_out (may be
+  // x_, v_ themselves); returns the largest displacement.
+  double move_nodes(double h, double* kinetic, Points& x_out, Points& v_out);
   // Predicted largest displacement of a step of h from the current state.
   double predicted_displacement(double h) const;
   // grow's refusal bound of the current (deformed) mesh over the reference's.
@@ -132,7 +133,8 @@ class Simulation {
   long long step_;
   NodeOrder order_;
   Points X_, x_, v_, normal_, f_;
-  Points vmask_;  // #V x 3 velocity factors, or 0 rows (no constraint)
+  Points vmask_;            // #V x 3 velocity factors, or 0 rows (no constraint)
+  Points x_next_, v_next_;  // a whole base step, kept (swapped in) unless it is sub-stepped
   Tets tets_;
   Eigen::VectorXd y_, mask_;
   ElasticBody body_;
