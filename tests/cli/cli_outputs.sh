@@ -28,5 +28,5 @@ expect_error 2 "^--alpha: must be a finite number, got NaN" -- $BIN/grow s.vtu -
 # --help cites the papers a tool implements.
 $BIN/spangy --help | grep -q "^References:" || fail "spangy --help lacks References"
 $BIN/spangy --help | grep -q "Germanaud" || fail "spangy --help does not cite Germanaud 2012"
-$BIN/grow --help | grep -q "Tallinen" || fail "grow --help does not cite Tallinen 2016"
+$BIN/grow --help >help.txt && grep -q "Tallinen" help.txt || fail "grow --help does not cite Tallinen 2016"
 echo "cli outputs ok"

@@ -17,9 +17,10 @@ pairs() {
 off=$(pairs off.vtu) on=$(pairs on.vtu)
 [ "$off" -gt 0 ] || fail "no interpenetration without contact ($off pairs): the scene does not fold"
 [ "$on" -eq 0 ] || fail "$on intersecting triangle pairs with contact on"
-# kc 10000 (kc dt_scale^2 far above 300): warned, then the blow-up error.
+# kc 10000 (kc dt_scale^2 far above 300): warned, then, with every step
+# taken whole (sub-steps, docs/design.md section 4.8, rescue it), the blow-up error.
 expect_error 1 "numerical failure at step [0-9]+ \(GA 2[0-9.]+\)" -- \
-  "${G[@]}" --to-ga 28 --contact-stiffness 10000 -o x.vtu
+  "${G[@]}" --to-ga 28 --contact-stiffness 10000 -o x.vtu --max-substep-level 0
 grep -q "warning: --contact-stiffness 10000 with --dt-scale 1: kc dt_scale^2 is above 300" err.txt ||
   fail "no stiffness warning: $(cat err.txt)"
 [ -e x.vtu ] && fail "output written after a blow-up"

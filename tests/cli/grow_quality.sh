@@ -47,7 +47,9 @@ awk -v h="$(jq .min_altitude_over_a r.json)" 'BEGIN { w = 288e-3 / (192 + 96 * s
   exit !(h > w * (1 - 1e-9) && h < w * (1 + 1e-9)) }' || fail "report altitude $(jq .min_altitude_over_a r.json)"
 [ "$(jq '.dt_scale_estimate < 2.78 and .dt_scale_bound > 2.93' r.json)" = true ] ||
   fail "estimate/bound do not bracket the measured limit 2.78..2.93: $(cat r.json)"
-expect_error 1 "numerical failure at step" -- "${G[@]}" cube_1e-3.vtu --to-ga 26 -o x.vtu --dt-scale 4
+# Whole steps (sub-steps, docs/design.md section 4.8, rescue this run).
+expect_error 1 "numerical failure at step" -- "${G[@]}" cube_1e-3.vtu --to-ga 26 -o x.vtu --dt-scale 4 \
+  --max-substep-level 0
 grep -q "warning: --dt-scale 4 is above the stable dt-scale estimated for this mesh .*thinnest tet 252" \
   err.txt || fail "no warning before the blow-up"
 # Flattened to 1e-6: refused at dt-scale 2 before the first step.
