@@ -11,7 +11,9 @@ OPT      ?= -O3 -march=native -DNDEBUG
 CXXFLAGS ?= $(OPT)
 BUILD    ?= build
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
-VERSION  := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
+# The version every output records (lib/core/provenance.hpp): git describe of
+# this clone; "unknown" when not built from a git clone (e.g. a tarball).
+VERSION  := $(or $(shell [ -e .git ] && git describe --always --dirty 2>/dev/null),unknown)
 
 override CXXFLAGS += -std=c++20 -Wall -Wextra -fopenmp -MMD -MP
 override CPPFLAGS += -Ilib -isystem /usr/include/eigen3 -DFOLDKIT_VERSION='"$(VERSION)"'
@@ -66,6 +68,11 @@ $(BUILD)/lib/spectral/sparse_ldlt.o: override CPPFLAGS += -DFOLDKIT_CHOLMOD=1
 $(BUILD)/lib/compare/mesh_compare.o: override CXXFLAGS += -Wno-restrict
 $(BUILD)/lib/measure/volume_fit.o: override CXXFLAGS += -Wno-maybe-uninitialized
 
+# Version stamp: $(BUILD)/version.txt is rewritten only when $(VERSION)
+# changes, and only provenance.o (which bakes it in) depends on it.
+$(shell mkdir -p $(BUILD) && [ "$$(cat $(BUILD)/version.txt 2>/dev/null)" = '$(VERSION)' ] || echo '$(VERSION)' > $(BUILD)/version.txt)
+$(BUILD)/lib/core/provenance.o: $(BUILD)/version.txt
+
 $(LIBA): $(LIB_OBJ)
 	@flock $@.lock sh -c 'rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@'
 
@@ -98,18 +105,18 @@ bench:
 demo:
 	@scripts/deps.sh
 	@$(MAKE) --no-print-directory -j$(JOBS) tools
-	@$(MAKE) --no-print-directory -f pipelines/demo.mk BIN=$(abspath $(BUILD)/bin)
+	+@MAKE="$(MAKE)" scripts/pipeline.sh pipelines/demo.mk BIN=$(abspath $(BUILD)/bin)
 
 # Refreshes the curated copy in results/demo (tracked) from the same run.
 demo-results:
 	@scripts/deps.sh
 	@$(MAKE) --no-print-directory -j$(JOBS) tools
-	@$(MAKE) --no-print-directory -f pipelines/demo.mk BIN=$(abspath $(BUILD)/bin) R=results/demo
+	+@MAKE="$(MAKE)" scripts/pipeline.sh pipelines/demo.mk BIN=$(abspath $(BUILD)/bin) R=results/demo
 
 paper:
 	@scripts/deps.sh
 	@$(MAKE) --no-print-directory -j$(JOBS) tools
-	@$(MAKE) --no-print-directory -f pipelines/paper.mk BIN=$(abspath $(BUILD)/bin)
+	+@MAKE="$(MAKE)" scripts/pipeline.sh pipelines/paper.mk BIN=$(abspath $(BUILD)/bin)
 
 format:
 	clang-format -i lib/*/*.hpp lib/*/*.cpp tools/*.cpp tests/unit/*.cpp tests/unit/*.hpp tests/support/*.[ch]pp tests/bench/*.cpp

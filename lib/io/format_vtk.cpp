@@ -17,6 +17,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "core/text_tokens.hpp"
 #include "io/formats.hpp"
 
@@ -435,7 +436,14 @@ void write(const Mesh& m, std::ostream& os) {
   validate(m);
   if (m.num_cells() > 0 && !m.is_tet() && !m.is_surface())
     throw Error("vtk: cells must be triangles or tetrahedra");
-  std::string out = "# vtk DataFile Version 4.2\nfoldkit\nBINARY\nDATASET UNSTRUCTURED_GRID\n";
+  // The title line holds the provenance (docs/design.md section 3.1), cut to
+  // the format's 255 characters, line breaks as spaces.
+  std::string title = "foldkit " + foldkit_version() + "; command: " + command_line();
+  if (title.size() > 255) title.resize(255);
+  std::replace(title.begin(), title.end(), '\n', ' ');
+  std::replace(title.begin(), title.end(), '\r', ' ');
+  std::string out =
+      "# vtk DataFile Version 4.2\n" + title + "\nBINARY\nDATASET UNSTRUCTURED_GRID\n";
   if (!m.field_data.empty()) append_fields(out, m.field_data);
   out += "POINTS " + std::to_string(m.num_points()) + " double\n";
   for (Eigen::Index i = 0; i < m.points.size(); ++i) put_be(out, m.points.data() + i, 8);

@@ -23,6 +23,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "core/text_tokens.hpp"
 #include "io/base64.hpp"
 #include "io/formats.hpp"
@@ -91,6 +92,23 @@ void append_mesh_array(std::string& out, const std::string& indent, const std::s
   }
 }
 
+// An attribute value: xml_escape, and line breaks and tabs as character
+// references (a parser would turn them into spaces).
+std::string xml_attribute(const std::string& v) {
+  std::string o;
+  for (char c : xml_escape(v)) {
+    if (c == '\n')
+      o += "&#10;";
+    else if (c == '\r')
+      o += "&#13;";
+    else if (c == '\t')
+      o += "&#9;";
+    else
+      o += c;
+  }
+  return o;
+}
+
 void write(const Mesh& m, std::ostream& os) {
   validate(m);
   if (m.num_cells() > 0 && !m.is_tet() && !m.is_surface())
@@ -100,8 +118,13 @@ void write(const Mesh& m, std::ostream& os) {
   out +=
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-      "header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n"
-      "  <UnstructuredGrid>\n";
+      "header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\"\n";
+  // Provenance (docs/design.md section 3.1) as attributes of the root on a
+  // line of their own: readers (VTK, meshio, ours) ignore attributes they do
+  // not know, and an XML comment could not hold the "--" of a command line.
+  out += "  foldkit_version=\"" + xml_attribute(foldkit_version()) + "\" foldkit_command_line=\"" +
+         xml_attribute(command_line()) + "\">\n";
+  out += "  <UnstructuredGrid>\n";
   if (!m.field_data.empty()) {
     DataMap fields = m.field_data;
     auto ga = fields.find("GA");

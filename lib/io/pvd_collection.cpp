@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "core/text_tokens.hpp"
 #include "io/xml_scan.hpp"
 
@@ -24,7 +25,10 @@ std::string pvd_text(std::vector<CollectionEntry> entries) {
                   " (a collection holds one data set per time step)");
   std::string out =
       "<?xml version=\"1.0\"?>\n"
-      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\"\n"
+      "  foldkit_version=\"" +
+      xml_escape(foldkit_version()) + "\" foldkit_command_line=\"" + xml_escape(command_line()) +
+      "\">\n"
       "  <Collection>\n";
   for (const auto& e : entries)
     out += "    <DataSet timestep=\"" + format_number(e.time) + "\" group=\"\" part=\"0\" file=\"" +

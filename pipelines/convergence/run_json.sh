@@ -11,7 +11,7 @@ cpu() { awk 'END { printf "%.3f", $2 + $3 }' "$1"; }
 wall() { awk 'END { printf "%.3f", $1 }' "$1"; }
 row() {  # GA -> JSON object of the table row
   awk -F, -v ga="$1" 'NR == 1 { for (i = 1; i <= NF; i++) h[i] = $i; next }
-    $2 + 0 == ga + 0 { printf "{"; for (i = 1; i <= NF; i++) printf "%s\"%s\": %s", (i > 1 ? ", " : ""), h[i], ($i == "" ? "null" : $i); printf "}" }' "$D/table.csv"
+    $2 + 0 == ga + 0 { printf "{"; for (i = 1; i <= NF; i++) printf "%s\"%s\": %s", (i > 1 ? ", " : ""), h[i], ($i == "" ? "null" : $i); printf "}" }' <(grep -v '^#' "$D/table.csv")
 }
 jq -n --arg case "$CASE" --argjson hi "$HI" --argjson spacing "$SPACING" --argjson dt "$DT" \
   --argjson rho "$RHO" --argjson r29 "$(cat "$D/grow29.json")" --argjson r34 "$(cat "$D/grow34.json")" \

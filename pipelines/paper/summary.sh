@@ -5,8 +5,8 @@
 # Usage: summary.sh TABLE.csv RUNTIMES.csv VOLUME_FIT.json "HI:SPACING ..."
 set -euo pipefail
 TABLE=$1 RUNTIMES=$2 FIT=$3 SPACINGS=$4
-csv_json() {  # CSV with a header row -> JSON array of objects (numbers as numbers)
-  jq -R -s 'split("\n") | map(select(length > 0) | split(",")) | .[0] as $h
+csv_json() {  # CSV with a header row -> JSON array of objects (numbers as numbers); '#' lines skipped
+  jq -R -s 'split("\n") | map(select(length > 0 and (startswith("#") | not)) | split(",")) | .[0] as $h
     | .[1:] | map([$h, map(tonumber? // .)] | transpose | map({(.[0]): .[1]}) | add)' "$1"
 }
 jq -n --argjson states "$(csv_json "$TABLE")" --argjson runtimes "$(csv_json "$RUNTIMES")" \

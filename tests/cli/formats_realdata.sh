@@ -7,7 +7,7 @@ need_shared brain_simp_red.mesh
 need_shared slam_example_mesh.gii
 D=$SHARED/data
 
-summary() { $mc "$1" -o /dev/null --format vtu --force --summary -q 2>&1; }
+summary() { $mc "$1" -o /dev/null --mesh-format vtu --summary -q 2>&1; }
 [ "$(summary "$D/sphere5.mesh")" = "6761 points 35497 cells tetrahedra" ] || fail "sphere5.mesh (CRLF)"
 [ "$(summary "$D/lh.gii")" = "40962 points 81920 cells triangles" ] || fail "lh.gii"
 
@@ -16,19 +16,19 @@ $mc "$D/brain_simp_red.mesh" -o a.vtu -q
 $mc a.vtu -o b.vtk -q
 $mc b.vtk -o c.mesh -q
 $mc c.mesh -o d.vtu -q
-cmp a.vtu d.vtu || fail "tet round trip through vtk and mesh changed the vtu bytes"
+same_data a.vtu d.vtu || fail "tet round trip through vtk and mesh changed the vtu bytes"
 $mc "$D/brain_simp_red.mesh" -o a2.vtu -q --threads 1
-cmp a.vtu a2.vtu || fail "vtu bytes differ between runs"
+same_data a.vtu a2.vtu || fail "vtu bytes differ between runs"
 
 # Surfaces: gii -> vtu -> off -> vtk -> vtu exact; gii and stl keep float32 values.
 $mc "$D/slam_example_mesh.gii" -o s.vtu -q
 $mc s.vtu -o s.off -q
 $mc s.off -o s.vtk -q
 $mc s.vtk -o s2.vtu -q
-cmp s.vtu s2.vtu || fail "surface round trip through off and vtk changed the vtu bytes"
+same_data s.vtu s2.vtu || fail "surface round trip through off and vtk changed the vtu bytes"
 $mc s.vtu -o s.gii -q
 $mc s.gii -o s3.vtu -q
-cmp s.vtu s3.vtu || fail "slam surface changed through gii (its coordinates are float32)"
+same_data s.vtu s3.vtu || fail "slam surface changed through gii (its coordinates are float32)"
 $mc s.vtu -o s.stl -q
 cat s.stl | $mc - -o s4.vtu -q   # binary STL sniffed on stdin
 $PY - <<'PY' || fail "slam measures"

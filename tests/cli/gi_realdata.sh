@@ -16,9 +16,9 @@ for f in "$slam" "$SHARED/data/lh.gii"; do
   "$BIN/gi" "$f" -o "$b-gii.json"
   "$BIN/mesh-convert" "$f" -o "$b.vtu" --quiet
   "$BIN/gi" "$b.vtu" -o "$b-vtu.json"
-  cmp "$b-gii.json" "$b-vtu.json" || fail "$b: GI of .gii and .vtu differ"
+  same_data "$b-gii.json" "$b-vtu.json" || fail "$b: GI of .gii and .vtu differ"
   "$BIN/gi" - <"$f" >"$b-stdin.json"
-  cmp "$b-gii.json" "$b-stdin.json" || fail "$b: GI from stdin differs"
+  same_data "$b-gii.json" "$b-stdin.json" || fail "$b: GI from stdin differs"
   cat "$b-gii.json"
 done
 grep -q '"GA": null' slam_example_mesh-gii.json || fail "GA should be null for a GIFTI surface"

@@ -6,11 +6,11 @@ source "${BASH_SOURCE%/*}/helpers/common.sh"
 "$BIN/grow" -q s22.vtu --to-ga 22.5 -o whole.vtu --threads 2
 "$BIN/grow" -q s22.vtu --to-ga 22.2 -o a.vtu --threads 1
 "$BIN/grow" -q a.vtu --to-ga 22.5 -o chain.vtu --threads 2
-cmp whole.vtu chain.vtu || fail "22->22.2->22.5 differs from 22->22.5"
+same_data whole.vtu chain.vtu || fail "22->22.2->22.5 differs from 22->22.5"
 "$BIN/grow" -q s22.vtu --to-ga 22.5 -o whole1.vtu --threads 1
-cmp whole.vtu whole1.vtu || fail "--threads 1 and 2 differ"
-cmp -s s22.vtu whole.vtu && fail "the state did not change"
+same_data whole.vtu whole1.vtu || fail "--threads 1 and 2 differ"
+same_data s22.vtu whole.vtu && fail "the state did not change"
 "$BIN/grow" -q whole.vtu --to-ga 22.5 -o same.vtu
 "$BIN/grow" -q same.vtu --to-ga 22.5 -o same2.vtu
-cmp same.vtu same2.vtu || fail "zero-length segment changed the state"
+same_data same.vtu same2.vtu || fail "zero-length segment changed the state"
 exit 0

@@ -3,7 +3,10 @@
 # the output state reads back with meshio.
 source "${BASH_SOURCE%/*}/helpers/common.sh"
 "$BIN/mesh-prep" -q -o s22.vtu --surface-spacing 0.2 --interior-spacing 0.4
-"$BIN/grow" -q s22.vtu --to-ga 22.3 -o s.vtu --log log.csv --log-every 20
+"$BIN/grow" -q s22.vtu --to-ga 22.3 -o s.vtu --log log.full.csv --log-every 20
+# Two provenance comment lines first (docs/design.md section 3.6), then the table.
+[ "$(grep -c '^#' log.full.csv)" -eq 2 ] || fail "log lacks its two comment lines"
+grep -v '^#' log.full.csv >log.csv
 head -n1 log.csv | grep -qx "step,t,GA,kinetic_energy,elastic_energy,max_displacement,inverted_tets,contact_pairs" \
   || fail "bad header: $(head -n1 log.csv)"
 rows=$(($(wc -l <log.csv) - 1))

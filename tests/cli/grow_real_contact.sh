@@ -33,7 +33,7 @@ for f in brain_simp_red.mesh dhcpbrain_ras_iso_fine.mesh lh.gii; do
       awk -F, 'NR == 3 { exit !($6 < 1e-6) }' \
         "log.$f.$ga.csv" || fail "$f: the first step moves the stress-free start"
     fi
-    awk -F, 'NR > 1 && $7 != 0 { exit 1 }' "log.$f.$ga.csv" || fail "$f: inverted tets by $ga"
+    grep -v '^#' "log.$f.$ga.csv" | awk -F, 'NR > 1 && $7 != 0 { exit 1 }' || fail "$f: inverted tets by $ga"
     if [ $have_meshio = 1 ]; then
       s=$(step_over_hc "$f.$ga.vtu" "r.$f.$ga.json")
       awk -v s="$s" 'BEGIN { exit !(s < 0.05) }' || fail "$f: a node moves $s hc per step at GA $ga"

@@ -37,6 +37,6 @@ PY
 # and for any --threads.
 "$BIN/mesh-prep" -q --surface-spacing 0.08 -o a.vtu
 "$BIN/mesh-prep" -q --surface-spacing 0.08 -o b.vtu
-cmp a.vtu b.vtu || fail "two runs differ"
+same_data a.vtu b.vtu || fail "two runs differ"
 "$BIN/mesh-prep" -q --surface-spacing 0.08 --threads 1 -o c.vtu
-cmp a.vtu c.vtu || fail "--threads 1 differs"
+same_data a.vtu c.vtu || fail "--threads 1 differs"

@@ -22,7 +22,7 @@ awk -F, 'NR == 1 { next }
     for (k = 7; k <= 13; ++k) if ($k != "" && $k < 0) bad = bad " power " $k }
   END { for (i = 3; i <= NR; ++i) if (vol[i] <= vol[i-1]) bad = bad " volume " vol[i]
         if (NR != 4) bad = bad " rows " NR - 1
-        if (bad != "") { print "bad table:" bad; exit 1 } }' r1/table.csv || fail "table values"
+        if (bad != "") { print "bad table:" bad; exit 1 } }' <(grep -v '^#' r1/table.csv) || fail "table values"
 head -c 8 r1/volume.png | od -An -tx1 | grep -q "89 50 4e 47" || fail "volume.png is not a PNG"
 grep -q '"volume_fit"' r1/volume_fit.json || fail "volume_fit.json lacks volume_fit"
 
@@ -69,7 +69,7 @@ done
 [ -e w2/state-GA22.5.vtu ] && fail "a half-written state survived the kill"
 run w2 r2 > make3.log 2>&1 || { cat make3.log; fail "resumed pipeline failed"; }
 for f in state-GA23.vtu surface-GA23.vtu gi-GA23.json; do
-  cmp -s w1/$f w2/$f || fail "$f differs between the interrupted and the continuous run"
+  same_data w1/$f w2/$f || fail "$f differs between the interrupted and the continuous run"
 done
 # spangy's JSON holds wall-clock timings and its input path: all else must be equal.
 "$BIN/json-diff" w1/spangy-GA23.json w2/spangy-GA23.json --rtol 0 --atol 0 --ignore timings_s --ignore surface \

@@ -110,7 +110,7 @@ grep -q "slurm: foldkit-Hi5.96-grow-22.5-23: srun" slurm2.log || { cat slurm2.lo
 same() {  # same DIR: DIR's results are the bytes of the local run
   local f n=0
   for f in $(cd local/w && find . -name '*.vtu' -o -name gi.json | sort); do
-    cmp -s "local/w/$f" "$1/w/$f" || fail "$f differs between the local and the $1 run"
+    same_data "local/w/$f" "$1/w/$f" || fail "$f differs between the local and the $1 run"
     n=$((n + 1))
   done
   [ $n -eq 18 ] || fail "expected 18 states, surfaces and GI files, found $n"
@@ -121,7 +121,8 @@ same() {  # same DIR: DIR's results are the bytes of the local run
       fail "$f: SPANGY results differ between the local and the $1 run"
   done
   # The table names the files; relative to W they must agree.
-  diff <(sed "s#$PWD/local/w##g" local/r/table.csv) <(sed "s#$PWD/$1/w##g" "$1/r/table.csv") ||
+  diff <(grep -v '^#' local/r/table.csv | sed "s#$PWD/local/w##g") \
+    <(grep -v '^#' "$1/r/table.csv" | sed "s#$PWD/$1/w##g") ||
     fail "table.csv differs between the local and the $1 run"
 }
 same slurm
@@ -158,7 +159,7 @@ grep -q "foldkit-Hi2.48-grow-23-22.5: the tool failed (exit [12]): not retried" 
   { cat back.log; fail "a failed tool was not reported as final"; }
 grep -q "resubmitting" back.log && fail "a failed tool was retried"
 [ -e slurm/w/Hi2.48-s0.2/GA22.5/state.vtu ] || fail "the earlier state was lost"
-cmp -s local/w/Hi2.48-s0.2/GA22.5/state.vtu slurm/w/Hi2.48-s0.2/GA22.5/state.vtu ||
+same_data local/w/Hi2.48-s0.2/GA22.5/state.vtu slurm/w/Hi2.48-s0.2/GA22.5/state.vtu ||
   fail "a failed segment changed an existing state"
 
 # A job that Slurm cancels (as when preempted): resubmitted with --retries,

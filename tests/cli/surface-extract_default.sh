@@ -20,7 +20,7 @@ done
 cmp pipe.txt file.txt || fail "gi of the piped surface differs"
 "$BIN/surface-extract" s22.2.vtu -o t1.vtu --threads 1 --quiet
 "$BIN/surface-extract" s22.2.vtu -o t2.vtu --threads 2 --hemisphere both --quiet
-cmp t1.vtu t2.vtu || fail "output depends on --threads"
+same_data t1.vtu t2.vtu || fail "output depends on --threads"
 cat file.txt
 "$BIN/volume-fit" --set wang wang-22.vtu wang-22.1.vtu wang-22.2.vtu \
   --set tallinen tallinen-22.vtu tallinen-22.1.vtu tallinen-22.2.vtu \
@@ -30,11 +30,11 @@ cat fit.csv
 awk -F, 'NR > 1 { v[$1, $3] = $4; b[$1, $3] = $5 }
   END { r = b["wang", 22.2] / b["tallinen", 22.2];
         d = v["wang", 22.2] / v["tallinen", 22.2] / (r * r * r) - 1; if (d < 0) d = -d;
-        if (d > 1e-9) { print "volume ratio off by " d; exit 1 } }' fit.csv || fail "zoom scaling"
+        if (d > 1e-9) { print "volume ratio off by " d; exit 1 } }' <(grep -v '^#' fit.csv) || fail "zoom scaling"
 "$BIN/volume-fit" --set left left-22.vtu left-22.1.vtu left-22.2.vtu \
   --set right right-22.vtu right-22.1.vtu right-22.2.vtu --csv-out hemi.csv -o hemi.json
-awk -F, 'NR > 1 { s[$3] += $4 } END { for (g in s) printf "%s %.17g\n", g, s[g] }' hemi.csv | sort >sum.txt
-awk -F, 'NR > 1 && $1 == "wang" { print $3, $4 }' fit.csv | sort >whole.txt
+awk -F, 'NR > 1 { s[$3] += $4 } END { for (g in s) printf "%s %.17g\n", g, s[g] }' <(grep -v '^#' hemi.csv) | sort >sum.txt
+awk -F, 'NR > 1 && $1 == "wang" { print $3, $4 }' <(grep -v '^#' fit.csv) | sort >whole.txt
 paste sum.txt whole.txt | awk '{ d = $2 / $4 - 1; if (d < 0) d = -d; if (d > 1e-9) { print; exit 1 } }' ||
   fail "hemisphere volumes do not add up to the whole brain"
 if "$PY" -c "import meshio" 2>/dev/null; then

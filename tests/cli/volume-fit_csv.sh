@@ -11,7 +11,7 @@ source "${BASH_SOURCE%/*}/helpers/common.sh"
 "$BIN/volume-fit" --csv wang=study.csv --check 1e-9 --check-bll 1e-9 -o fit.json --csv-out fit.csv
 grep -q '"volume_fit"' fit.json && grep -q '"bll_fit"' fit.json || fail "keys missing"
 grep -A3 '"coefficients"' fit.json | head -4
-awk -F, 'NR > 1 { d = $6 / $4 - 1; if (d < 0) d = -d; if (d > 1e-9) { print; exit 1 } }' fit.csv ||
+awk -F, 'NR > 1 { d = $6 / $4 - 1; if (d < 0) d = -d; if (d > 1e-9) { print; exit 1 } }' <(grep -v '^#' fit.csv) ||
   fail "fitted volume differs from the data"
 grep -q '"r2": 1' fit.json || grep -Eq '"r2": 0\.99999999' fit.json || fail "R^2 is not 1"
 # 20% larger volumes: the check fails, the outputs are still written.

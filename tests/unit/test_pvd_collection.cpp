@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "io/formats.hpp"
 #include "io/pvd_collection.hpp"
 
@@ -12,7 +13,10 @@ using namespace foldkit;
 TEST(PvdCollection, TextInIncreasingTime) {
   const std::string want =
       "<?xml version=\"1.0\"?>\n"
-      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\"\n"
+      "  foldkit_version=\"" +
+      foldkit_version() +
+      "\" foldkit_command_line=\"\">\n"  // no command line in a unit test
       "  <Collection>\n"
       "    <DataSet timestep=\"22\" group=\"\" part=\"0\" file=\"a/s22.vtu\"/>\n"
       "    <DataSet timestep=\"29.5\" group=\"\" part=\"0\" file=\"x&amp;&quot;y.vtu\"/>\n"

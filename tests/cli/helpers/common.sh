@@ -42,3 +42,21 @@ cube_mesh() {
 0
 M
 }
+
+# strip_provenance FILE: the file without the provenance every output records
+# (docs/design.md section 3.6): the root attributes line of .vtu/.pvd, the
+# title of legacy .vtk, the '#' lines of CSV, the .foldkit member of JSON.
+# same_data A B: A and B are the same bytes apart from it (two runs of one
+# command with other --threads or -o differ only in their command line).
+strip_provenance() {
+  case $1 in
+    *.json) $PY -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+d.pop("foldkit", None)
+print(json.dumps(d))' "$1" ;;
+    *.vtk) sed '2s/.*/foldkit/' "$1" ;;
+    *.csv) grep -v '^#' "$1" ;;
+    *) sed '/^  foldkit_version=/d' "$1" ;;
+  esac
+}
+same_data() { cmp -s <(strip_provenance "$1") <(strip_provenance "$2"); }
