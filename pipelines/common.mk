@@ -42,6 +42,12 @@ else
 $(error EXEC=$(EXEC): use EXEC=slurm, or EXEC=local (the default))
 endif
 
+# $(call step,LABEL) prints a step's line: "[PIPELINE k/N, elapsed, ETA]
+# LABEL" under scripts/pipeline.sh (make demo, make paper), "[PIPELINE]
+# LABEL" when the fragment is run by make -f directly (scripts/progress.sh).
+# PIPELINE: the fragment's name, set by each fragment.
+step = $(FOLDKIT_ROOT)/scripts/progress.sh step $(PIPELINE) '$(1)'
+
 # Consecutive pairs of a list: $(call pairs,22 24 26) -> 22:24 24:26
 pairs = $(join $(filter-out $(lastword $(1)),$(1)),$(addprefix :,$(wordlist 2,999,$(1))))
 

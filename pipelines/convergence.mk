@@ -12,6 +12,7 @@
 # grow<ga>.json (grow --report), surf<ga>.vtu, gi<ga>.json, spangy<ga>.json,
 # table.csv (study-table rows), run.json; $(R)/runs.csv collects them.
 include pipelines/common.mk
+PIPELINE := convergence
 .DEFAULT_GOAL := all
 
 W ?= build/work/convergence
@@ -51,14 +52,14 @@ TIME = /usr/bin/time -f "%e %U %S" -o
 define case_rules
 $(W)/$(1)/GA22.vtu: $(BIN)/mesh-prep
 	@mkdir -p $$(@D)
-	@echo "[convergence] $(1): mesh-prep (surface spacing $(call spacing_of,$(1)))"
+	@$(call step,$(1): mesh-prep (surface spacing $(call spacing_of,$(1))))
 	@$(TIME) $$(@D)/prep.time $(BIN)/mesh-prep --surface-spacing $(call spacing_of,$(1)) $(Q) -o $$@
 $(W)/$(1)/GA29.vtu: $(W)/$(1)/GA22.vtu $(BIN)/grow
-	@echo "[convergence] $(1): grow 22 -> 29 GW"
+	@$(call step,$(1): grow 22 -> 29 GW)
 	@$(TIME) $$(@D)/grow29.time $(BIN)/grow $$< --to-ga 29 --thickness-mm $(call hi_of,$(1)) \
 	  --dt-scale $(call dt_of,$(1)) --density $(call rho_of,$(1)) --report $$(@D)/grow29.json $(Q) -o $$@
 $(W)/$(1)/GA34.vtu: $(W)/$(1)/GA29.vtu $(BIN)/grow
-	@echo "[convergence] $(1): grow 29 -> 34 GW"
+	@$(call step,$(1): grow 29 -> 34 GW)
 	@$(TIME) $$(@D)/grow34.time $(BIN)/grow $$< --to-ga 34 --report $$(@D)/grow34.json $(Q) -o $$@
 $(W)/$(1)/table.csv: $(foreach g,29 34,$(W)/$(1)/surf$(g).vtu $(W)/$(1)/gi$(g).json $(W)/$(1)/spangy$(g).json) $(BIN)/study-table
 	@$(BIN)/study-table $(foreach g,29 34,$(call hi_of,$(1)),$(W)/$(1)/surf$(g).vtu,$(W)/$(1)/gi$(g).json,$(W)/$(1)/spangy$(g).json) \

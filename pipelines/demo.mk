@@ -5,6 +5,7 @@
 # dirties the clone. The curated copy in results/demo is refreshed only on
 # purpose: `make demo-results` (R=results/demo).
 include pipelines/common.mk
+PIPELINE := demo
 .DEFAULT_GOAL := all
 
 HI        ?= 2.48
@@ -41,25 +42,25 @@ $(R)/brain.txt: $(brain_prereq)
 
 $(W)/state-GA$(firstword $(GA)).vtu: $(BIN)/mesh-prep $(brain_prereq)
 	@mkdir -p $(@D)
-	@echo "[demo] mesh-prep: $(BRAIN_LABEL) at GA $(firstword $(GA))"
+	@$(call step,mesh-prep: $(BRAIN_LABEL) at GA $(firstword $(GA)))
 	@$(call heavy,$(job)-mesh-prep,mesh-prep,$(or $(call opt_value,--surface-spacing,$(PREP_OPTS)),0.05)) $(BIN)/mesh-prep $(brain_args) $(PREP_OPTS) $(Q) -o $@
 
 define grow_rule
 $(W)/state-GA$(2).vtu: $(W)/state-GA$(1).vtu $(BIN)/grow
-	@echo "[demo] grow $(1) -> $(2) GW (Hi $(HI) mm)"
+	@$(call step,grow $(1) -> $(2) GW (Hi $(HI) mm))
 	@$(call heavy,$(job)-grow-$(1)-$(2),grow,$$<) $(BIN)/grow $$< --to-ga $(2) --thickness-mm $(HI) $(GROW_OPTS) $(Q) -o $$@
 endef
 $(foreach p,$(call pairs,$(GA)),$(eval $(call grow_rule,$(word 1,$(subst :, ,$(p))),$(word 2,$(subst :, ,$(p))))))
 
 $(W)/surface-GA%.vtu: $(W)/state-GA%.vtu $(BIN)/surface-extract
-	@echo "[demo] surface-extract GA $*"
+	@$(call step,surface-extract GA $*)
 	@$(BIN)/surface-extract $< $(Q) -o $@
 
 $(W)/gi-GA%.json: $(W)/surface-GA%.vtu $(BIN)/gi
 	@$(BIN)/gi $< $(Q) -o $@
 
 $(W)/spangy-GA%.json: $(W)/surface-GA%.vtu $(BIN)/spangy
-	@echo "[demo] spangy GA $*"
+	@$(call step,spangy GA $*)
 	@$(call heavy,$(job)-spangy-$*,spangy,$<) $(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
 
 $(R)/surface-GA%.png: $(W)/surface-GA%.vtu $(BIN)/render
@@ -68,7 +69,7 @@ $(R)/surface-GA%.png: $(W)/surface-GA%.vtu $(BIN)/render
 
 $(R)/volume_fit.json: $(SURFACES) $(BIN)/volume-fit
 	@mkdir -p $(@D)
-	@echo "[demo] volume-fit"
+	@$(call step,volume-fit)
 	@$(BIN)/volume-fit $(SURFACES) --chart $(R)/volume.png $(Q) -o $@
 
 # ParaView time series over GA (open it in ParaView and press play); file=

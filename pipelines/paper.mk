@@ -8,6 +8,7 @@
 # (VOL_HI): volume-fit takes one sample per GA and set, and the volume
 # barely depends on Hi (within 0.1% at 22 GW).
 include pipelines/common.mk
+PIPELINE := paper
 .DEFAULT_GOAL := all
 
 HI     ?= 0.74 1.48 1.98 2.48 2.98 5.96
@@ -54,14 +55,14 @@ run = $(W)/Hi$(1)-s$(call spacing,$(1))
 define hi_rules
 $(call run,$(1))/GA$(firstword $(GA))/state.vtu: $(BIN)/mesh-prep $(brain_prereq)
 	@mkdir -p $$(@D)
-	@echo "[paper] Hi $(1): mesh-prep $(BRAIN_LABEL) (surface spacing $(call spacing,$(1)))"
+	@$(call step,Hi $(1): mesh-prep $(BRAIN_LABEL) (surface spacing $(call spacing,$(1))))
 	@$(call heavy,$(job)-Hi$(1)-mesh-prep,mesh-prep,$(call spacing,$(1))) /usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/mesh-prep $(brain_args) $(if $(BRAIN),--remesh) --surface-spacing $(call spacing,$(1)) $(T) $(Q) -o $$@
 endef
 
 define grow_rule
 $(call run,$(1))/GA$(3)/state.vtu: $(call run,$(1))/GA$(2)/state.vtu $(BIN)/grow
 	@mkdir -p $$(@D)
-	@echo "[paper] Hi $(1): grow $(2) -> $(3) GW"
+	@$(call step,Hi $(1): grow $(2) -> $(3) GW)
 	@$(call heavy,$(job)-Hi$(1)-grow-$(2)-$(3),grow,$$<) /usr/bin/time -f "%e" -o $$(@D)/seconds.txt $(BIN)/grow $$< --to-ga $(3) --thickness-mm $(1) $(T) $(Q) -o $$@
 endef
 
@@ -75,7 +76,7 @@ $(foreach h,$(HI),$(foreach p,$(call pairs,$(GA)),$(eval $(call grow_rule,$(h),$
 %/gi.json: %/surface-wang.vtu $(BIN)/gi
 	@$(BIN)/gi $< $(Q) -o $@
 %/spangy.json: %/surface-wang.vtu $(BIN)/spangy
-	@echo "[paper] spangy $(*:$(W)/%=%)"
+	@$(call step,spangy $(*:$(W)/%=%))
 	@$(call heavy,$(job)-$(call spangy_job,$(*:$(W)/%=%)),spangy,$<) $(BIN)/spangy $< $(SPANGY_OPTS) $(T) $(Q) -o $@
 # One scale for every picture (0.17 mm per pixel), so growth shows.
 %/lateral.png: %/surface-wang.vtu $(BIN)/render
