@@ -6,6 +6,7 @@
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "io/read_surface.hpp"
 #include "measure/gyrification_index.hpp"
 
@@ -47,7 +48,8 @@ void run() {
   if (!warning.empty()) warn(warning);
   std::optional<double> ga;
   if (m.field_data.count("GA")) ga = m.field("GA");
-  const std::string out = gi_text(g, ga, opt.format);
+  std::string out = gi_text(g, ga, opt.format);
+  if (opt.format == "json") out = json_with_provenance(out);
   if (opt.output == "-")
     std::cout << out << std::flush;
   else

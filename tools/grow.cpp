@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/format_number.hpp"
 #include "core/progress.hpp"
+#include "core/provenance.hpp"
 #include "io/state_io.hpp"
 #include "model/grow_report.hpp"
 #include "model/growth_schedule.hpp"
@@ -88,6 +89,7 @@ std::ofstream open_log() {
   if (opt.log.empty()) return log;
   log.open(opt.log);
   if (!log) throw Error("cannot open log file '" + opt.log + "'");
+  log << csv_provenance_comment();
   log << "step,t,GA,kinetic_energy,elastic_energy,max_displacement,inverted_tets,contact_pairs\n";
   return log;
 }
@@ -247,7 +249,7 @@ void run() {
     const GrowSegment g{opt.input, opt.output, ga_from,        opt.to_ga,      n0,
                         n1,        dt,         s.mesh_spacing, sim.num_tets(), sim.num_points(),
                         secs,      inverted,   stability};
-    write_file_atomic(opt.report, grow_report(g).dump(2) + "\n");
+    write_file_atomic(opt.report, json_with_provenance(grow_report(g).dump(2) + "\n"));
   }
 }
 

@@ -14,6 +14,7 @@ std::string path_a, path_b;
 double rtol = 1e-9, atol = 1e-12;
 int max_reports = 20;
 std::vector<std::string> ignore;
+bool provenance = false;
 
 nlohmann::ordered_json parse(const std::string& path) {
   return with_context("reading " + (path == "-" ? std::string("stdin") : path), [&] {
@@ -31,7 +32,9 @@ ToolSpec spec() {
   return {"json-diff", "compare two JSON files, numbers within a tolerance",
           "Objects must have the same members (order ignored), arrays the same length, strings, "
           "booleans and nulls must be equal, numbers agree when |a - b| <= ATOL + RTOL * "
-          "max(|a|, |b|). Prints the path of every difference (jq syntax, '.bands[3].power') on "
+          "max(|a|, |b|). The provenance member .foldkit (version and command line, docs/design.md "
+          "section 3.1) is skipped unless --provenance. Prints the path of every difference (jq "
+          "syntax, '.bands[3].power') on "
           "stdout. Exit status: 0 same, 1 different (or unreadable input), 2 usage."};
 }
 
@@ -47,6 +50,8 @@ void usage(CLI::App& app) {
   app.add_option("--ignore", ignore,
                  "member name ('runtime_s') or path ('.timing') to skip (repeatable)")
       ->take_all();
+  app.add_flag("--provenance", provenance,
+               "also compare .foldkit (the version and command line that wrote each file)");
   app.add_option("--max-reports", max_reports, "lines of differences shown at most")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -54,6 +59,7 @@ void usage(CLI::App& app) {
 
 void run() {
   if (path_a == "-" && path_b == "-") throw UsageError("only one of A and B can be stdin");
+  if (!provenance) ignore.push_back(".foldkit");
   auto a = parse(path_a), b = parse(path_b);
   JsonComparison r = json_compare(a, b, Tolerance{rtol, atol}, max_reports, ignore);
   if (r.same()) {

@@ -28,11 +28,11 @@ ToolSpec spec() {
   return {"mesh-convert", "convert a mesh between file formats",
           "Reads INPUT (format by extension; '-' = stdin, format sniffed), repairs "
           "orientation (positive tets; surfaces consistent and outward) and writes OUTPUT "
-          "(format by extension, or --format; '-' = stdout, vtu by default).\n"
+          "(format by extension, or --mesh-format; '-' = stdout, vtu by default).\n"
           "Formats: vtu (VTK XML, zlib-compressed base64), vtk (legacy, written BINARY), "
           "gii (GIFTI surfaces), mesh (Netgen/Tallinen tets), stl (written binary), off, "
           "freesurfer (binary surfaces such as lh.white or lh.pial: read by their magic bytes "
-          "whatever the name, written with --format freesurfer).\n"
+          "whatever the name, written with --mesh-format freesurfer).\n"
           "GIFTI as Connectome Workbench wants it: x.surf.gii holds the geometry only, "
           "x.shape.gii the scalar point arrays (NIFTI_INTENT_SHAPE), x.label.gii the Int32 "
           "point arrays as labels (NIFTI_INTENT_LABEL with a label table); a plain x.gii holds "
@@ -47,10 +47,13 @@ ToolSpec spec() {
 void usage(CLI::App& app) {
   app.add_option("INPUT", g_input, "input mesh file ('-' = stdin)")->required();
   add_output(app, "-o,--output", g_output, "output mesh file ('-' = stdout)")->required();
-  app.add_option("--format", g_format,
+  app.add_option("--mesh-format", g_format,
                  "output format (vtu, vtk, gii, surf.gii, shape.gii, label.gii, mesh, stl, off, "
                  "freesurfer); default: by extension")
       ->capture_default_str();
+  // --format is the syntax of a result (json, csv, line) in every tool
+  // (docs/design.md section 2.1); here it once named the mesh format.
+  deprecate(app.add_option("--format", g_format), "--mesh-format");
   app.add_flag("--summary", g_summary, "print '#points #cells kind' of the mesh read on stderr");
   app.add_option("--curv", g_curv, "FreeSurfer curv file to add as point data (repeatable)");
   app.add_flag("--split", g_split,
@@ -62,7 +65,8 @@ void usage(CLI::App& app) {
 
 void run() {
   if (!g_labels.empty() && !g_split) throw UsageError("--labels needs --split");
-  if (g_split && !g_format.empty()) throw UsageError("--split and --format exclude each other");
+  if (g_split && !g_format.empty())
+    throw UsageError("--split and --mesh-format exclude each other");
   const std::string base = g_split ? split_base(g_output) : std::string();
   if (g_split)  // the paths actually written, checked before any work
     for (const char* e : {".surf.gii", ".shape.gii", ".label.gii"}) check_output(base + e);

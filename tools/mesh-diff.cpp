@@ -24,19 +24,22 @@ ToolSpec spec() {
   return {"mesh-diff", "compare two meshes within a tolerance",
           "Compares points, cells (exactly) and every point, cell and field array of B against A, "
           "in any formats read_mesh reads (as stored: orientation is not repaired). Values agree "
-          "when |a - b| <= ABS + REL * max(|a|, |b|). Prints the differences (array, index, both "
+          "when |a - b| <= ATOL + RTOL * max(|a|, |b|). Prints the differences (array, index, both "
           "values) on stdout. Exit status: 0 same, 1 different (or unreadable input), 2 usage."};
 }
 
 void usage(CLI::App& app) {
   app.add_option("A", path_a, "first mesh (reference)")->required();
   app.add_option("B", path_b, "second mesh")->required();
-  app.add_option("--tol", rel, "relative tolerance")
+  app.add_option("--rtol", rel, "relative tolerance")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("--abs", abs_tol, "absolute tolerance (in the data's units)")
+  app.add_option("--atol", abs_tol, "absolute tolerance (in the data's units)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  // The spellings before the --rtol/--atol convention (docs/design.md section 2.1).
+  deprecate(app.add_option("--tol", rel)->check(CLI::NonNegativeNumber), "--rtol");
+  deprecate(app.add_option("--abs", abs_tol)->check(CLI::NonNegativeNumber), "--atol");
   app.add_option("--ignore", ignore, "array name to skip (repeatable)")->take_all();
   app.add_option("--max-reports", max_reports, "lines of differences shown at most")
       ->check(CLI::Range(1, 100000))
@@ -49,7 +52,7 @@ void run() {
   MeshComparison r = mesh_compare(a, b, Tolerance{rel, abs_tol}, max_reports, ignore);
   if (r.same()) {
     std::ostringstream msg;
-    msg << path_a << " and " << path_b << " agree (tol " << rel << ", abs " << abs_tol << ")";
+    msg << path_a << " and " << path_b << " agree (rtol " << rel << ", atol " << abs_tol << ")";
     info(msg.str());
     return;
   }

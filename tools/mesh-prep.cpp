@@ -7,6 +7,7 @@
 #include "core/cli.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "core/provenance.hpp"
 #include "io/state_io.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "meshing/mesh_prep.hpp"
@@ -151,7 +152,8 @@ void run() {
   for (const std::string& line : mesh_prep_summary(rep, q, s, g_output, seconds)) info(line);
 
   if (g_report.empty()) return;
-  const std::string text = mesh_prep_report_json(plan.source, rep, q, s, seconds);
+  const std::string text =
+      json_with_provenance(mesh_prep_report_json(plan.source, rep, q, s, seconds));
   if (g_report == "-")
     std::cout << text;
   else

@@ -24,7 +24,7 @@ ToolSpec spec() {
 }
 
 void usage(CLI::App& app) {
-  app.add_option("inputs", inputs, "PNG images, row by row")->required();
+  app.add_option("IMAGE", inputs, "PNG images, row by row")->required();
   add_output(app, "-o,--output", output, "output PNG ('-' = stdout)")->required();
   app.add_option("--cols,--columns", cols,
                  "columns of the grid (default: number of --col-label, else all in one row)")

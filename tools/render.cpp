@@ -40,7 +40,7 @@ ToolSpec spec() {
 }
 
 void usage(CLI::App& app) {
-  app.add_option("input", input, "surface or tet mesh to draw ('-' = stdin)")->required();
+  app.add_option("MESH", input, "surface or tet mesh to draw ('-' = stdin)")->required();
   add_output(app, "-o,--output", output, "output PNG ('-' = stdout)")->required();
   app.add_option("--view", view_name,
                  "camera preset: lateral medial dorsal ventral frontal occipital")

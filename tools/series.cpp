@@ -1,5 +1,6 @@
 // series: a ParaView collection (.pvd) over surfaces or states, one time step
 // per file at its GA. Thin adapter over lib/io/pvd_collection.hpp.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,11 @@ void usage(CLI::App& app) {
 }
 
 void run() {
-  if (g_output.size() < 4 || g_output.compare(g_output.size() - 4, 4, ".pvd") != 0)
+  // /dev/null or a FIFO has no extension to check (docs/design.md section 2.4).
+  std::error_code ec;
+  const bool special =
+      std::filesystem::exists(g_output, ec) && !std::filesystem::is_regular_file(g_output, ec);
+  if (!special && (g_output.size() < 4 || g_output.compare(g_output.size() - 4, 4, ".pvd") != 0))
     throw UsageError("output '" + g_output +
                      "' should end in .pvd (ParaView picks its reader "
                      "by the extension)");

@@ -18,6 +18,7 @@
 #include "core/error.hpp"
 #include "core/format_number.hpp"
 #include "core/progress.hpp"
+#include "core/provenance.hpp"
 #include "io/eigenpairs_file.hpp"
 #include "io/mesh_io.hpp"
 #include "measure/zscore_clip.hpp"
@@ -44,6 +45,8 @@ struct Options {
   int slice = 0;
   double max_memory_gib = 0;
   bool allow_pinched = false;
+  bool coefficients = false;
+  std::string format = "json";
 } opt;
 
 // Default --max-memory-gib: this fraction of the physical memory, leaving
@@ -207,7 +210,12 @@ ToolSpec spec() {
           "first), relative_power (band / sum of bands 1..), folding_power, parcels "
           "(connected regions per dominant band label), sum_c2 and integral_h2 (their "
           "agreement shows how much of H the N eigenpairs hold), timings_s, memory_estimate_gib "
-          "(estimated peak memory of the run for this --threads).\n\n"
+          "(estimated peak memory of the run for this --threads), bands (the same per band: name "
+          "B0..Bk, lambda_range [l1 4^(k-1), l1 4^k] in 1/mm^2, eigenpairs, wavelength_mm, power, "
+          "relative_power), foldkit (version and command line); with --coefficients, "
+          "coefficients {lambda, c} per eigenpair. --format csv writes the bands as CSV "
+          "instead: band,name,lambda_min,lambda_max,first,last,wavelength_max_mm,"
+          "wavelength_min_mm,power,relative_power.\n\n"
           "Refused (exit 1) before the eigen-solve: runs whose estimated memory exceeds "
           "--max-memory-gib, and pinched surfaces (nearly disconnected lobes, whose lambda_1 is a "
           "neck mode: lambda_1 A / (8 pi) below 0.25 with lambda_2 / lambda_1 above 5, or below "
@@ -219,7 +227,13 @@ ToolSpec spec() {
 
 void usage(CLI::App& app) {
   app.add_option("SURFACE", opt.input, "closed triangle surface (mm); - = stdin")->required();
-  add_output(app, "-o,--output", opt.output, "JSON result; - = stdout")->capture_default_str();
+  add_output(app, "-o,--output", opt.output, "result (--format); - = stdout")
+      ->capture_default_str();
+  app.add_option("--format", opt.format, "json (everything) | csv (the bands, one row each)")
+      ->check(CLI::IsMember({"json", "csv"}))
+      ->capture_default_str();
+  app.add_flag("--coefficients", opt.coefficients,
+               "JSON: add every eigenpair's lambda and coefficient C_i (coefficients.lambda, .c)");
   app.add_option("--eigenpairs", opt.eigenpairs,
                  "number N of Laplace-Beltrami eigenpairs (below the vertex count)")
       ->check(CLI::PositiveNumber)
@@ -258,6 +272,8 @@ void usage(CLI::App& app) {
 void run() {
   // Dense products single-threaded: the same bytes for any --threads.
   Eigen::setNbThreads(1);
+  if (opt.coefficients && opt.format != "json")
+    throw UsageError("--coefficients needs --format json (the CSV holds one row per band)");
   if (!opt.eigen_in.empty() && !opt.eigen_out.empty())
     throw UsageError("--eigen-in and --eigen-out together: nothing new to save");
   const auto t_all = Clock::now();
@@ -309,6 +325,7 @@ void run() {
   r.timings.total = since(t_all);
   if (opt.eigen_in.empty()) r.solver = e.stats;
   r.memory_estimate_gib = mem.total / kGiB;
+  if (opt.coefficients) r.coefficients = C;
   const nlohmann::ordered_json j = spangy_report(r);
   if (nb < 7)
     warn(src + ": only " + std::to_string(nb) + " bands (B0..B" + std::to_string(nb - 1) +
@@ -321,7 +338,8 @@ void run() {
 
   if (!opt.eigen_out.empty()) write_eigenpairs(opt.eigen_out, e.values, e.vectors, sum);
   if (!opt.vertex_out.empty()) write_vertex_out(m, H, label, synth);
-  const std::string text = j.dump(2) + "\n";
+  const std::string text = opt.format == "csv" ? csv_provenance_comment() + spangy_bands_csv(r)
+                                               : json_with_provenance(j.dump(2) + "\n");
   if (opt.output == "-")
     std::cout << text << std::flush;
   else

@@ -2,6 +2,7 @@
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "measure/study_row_spec.hpp"
 #include "measure/study_table.hpp"
 
@@ -25,7 +26,7 @@ ToolSpec spec() {
 }
 
 void usage(CLI::App& app) {
-  app.add_option("rows", g_rows, "HI_MM,SURFACE,GI_JSON,SPANGY_JSON per state")->required();
+  app.add_option("ROW", g_rows, "HI_MM,SURFACE,GI_JSON,SPANGY_JSON per state")->required();
   add_output(app, "--csv", g_csv, "write all columns as CSV");
   add_output(app, "--markdown", g_markdown, "write the table as Markdown");
   add_output(app, "--folding-table", g_folding,
@@ -39,7 +40,7 @@ void run() {
     const StudyRowSpec r = parse_study_row_spec(spec);
     rows.push_back(read_study_row(r.hi_mm, r.surface, r.gi_json, r.spangy_json));
   }
-  if (!g_csv.empty()) write_file_atomic(g_csv, study_csv(rows));
+  if (!g_csv.empty()) write_file_atomic(g_csv, csv_provenance_comment() + study_csv(rows));
   if (!g_markdown.empty()) write_file_atomic(g_markdown, study_text(rows, true));
   if (!g_folding.empty()) write_file_atomic(g_folding, study_folding_markdown(rows));
   std::cout << study_text(rows, false);

@@ -6,6 +6,7 @@
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "io/read_surface.hpp"
 #include "measure/surface_check_report.hpp"
 
@@ -46,7 +47,7 @@ void run() {
   const Mesh m = read_surface(opt.input, &src);
   const SurfaceCheckReport r = surface_check_report(m.points, Tris(m.cells), src, opt.list);
   for (const std::string& w : r.warnings) warn(w);
-  const std::string out = surface_check_json(src, r);
+  const std::string out = json_with_provenance(surface_check_json(src, r));
   if (opt.output == "-")
     std::cout << out << std::flush;
   else

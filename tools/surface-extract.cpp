@@ -56,7 +56,10 @@ void usage(CLI::App& app) {
   add_output(app, "-o,--output", opt.output,
              "surface file: .vtu .vtk .gii .stl .off by extension; - = stdout (vtu)")
       ->required();
-  app.add_option("--format", opt.format, "output format overriding the extension (vtu, vtk, ...)");
+  app.add_option("--mesh-format", opt.format,
+                 "output format overriding the extension (vtu, vtk, ...)");
+  // --format is the syntax of a result in every tool (docs/design.md section 2.1).
+  deprecate(app.add_option("--format", opt.format), "--mesh-format");
   app.add_option("--bll-model", opt.bll_model,
                  "BLL model for the zoom: wang | tallinen (default: the state's, else wang)")
       ->check(CLI::IsMember({"wang", "tallinen"}));
@@ -82,7 +85,7 @@ void run() {
   // pial surface; the primary structure follows from the hemisphere field.
   m.metadata["AnatomicalStructureSecondary"] = "Pial";
   m.metadata["GeometricType"] = "Anatomical";
-  with_context("writing " + opt.output, [&] { write_mesh(m, opt.output, opt.format); });
+  write_mesh(m, opt.output, opt.format);  // names the file in its errors
   info("GA " + num(s.ga, "%.4f") + ": " + std::to_string(m.num_cells()) + " triangles, zoom " +
        num(m.field("zoom")) + " mm/unit (" + to_string(effective_bll_model(s, eo)) + " BLL " +
        num(m.field("bll_mm")) + " mm), area " + num(m.field("area_mm2")) + " mm^2, volume " +

@@ -6,6 +6,7 @@
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "measure/volume_fit.hpp"
 #include "measure/volume_fit_report.hpp"
 #include "render/gnuplot_chart.hpp"
@@ -87,8 +88,9 @@ void run() {
 
   const std::vector<VolumeFitResult> results =
       fit_volume_sets(gather_volume_sets(opt.surfaces, opt.sets, opt.csv), fallback, warn);
-  const std::string text = volume_fit_json(results);
-  const std::string csv = opt.csv_out.empty() ? std::string() : volume_fit_csv(results);
+  const std::string text = json_with_provenance(volume_fit_json(results));
+  const std::string csv =
+      opt.csv_out.empty() ? std::string() : csv_provenance_comment() + volume_fit_csv(results);
   if (!opt.chart.empty()) gnuplot_chart(volume_chart(results), opt.chart);
   if (!csv.empty()) {
     if (opt.csv_out == "-")

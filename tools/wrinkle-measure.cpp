@@ -7,6 +7,7 @@
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "io/state_io.hpp"
 #include "model/state.hpp"
 #include "model/wrinkle_analysis.hpp"
@@ -61,9 +62,9 @@ void run() {
   j["wavelength_interpolated"] = m.wavelength_interpolated;
   j["max_turn_deg"] = m.max_turn_deg;
   j["thickening"] = m.thickening;
-  const std::string out = j.dump(2) + "\n";
+  const std::string out = json_with_provenance(j.dump(2) + "\n");
   if (!opt.profile.empty()) {
-    std::string csv = "X,x,z,w\n";
+    std::string csv = csv_provenance_comment() + "X,x,z,w\n";
     char b[128];
     for (const ProfilePoint& q : prof) {
       std::snprintf(b, sizeof b, "%.9g,%.9g,%.9g,%.9g\n", q.X, q.x, q.z, q.w);

@@ -7,7 +7,8 @@
 //
 //   exit 0  success
 //   exit 1  foldkit::Error (bad input, numerical failure)
-//   exit 2  foldkit::UsageError or a command-line parse error
+//   exit 2  foldkit::UsageError or a command-line parse error, printed as
+//           "<tool>: error: <message>" and "Run '<tool> --help' for usage."
 #pragma once
 #include <CLI/CLI.hpp>
 #include <string>
@@ -64,9 +65,16 @@ CLI::Option* add_output(CLI::App& app, const std::string& names, std::string& pa
 // for an output whose path is derived rather than given.
 void check_output(const std::string& path);
 
+// Marks `old_spelling` (declared by the tool on the same variable as the
+// option `current`, e.g. "--tol" for "--rtol") as a deprecated spelling: it
+// is hidden from --help and using it warns "<old> is deprecated; use
+// <current>". Returns old_spelling.
+CLI::Option* deprecate(CLI::Option* old_spelling, const std::string& current);
+
 // A message on stderr prefixed by the tool name, unless --quiet.
 void info(const std::string& message);
-// A warning on stderr (shown even with --quiet).
+// "<tool>: warning: <message>" on stderr, unless --quiet (--quiet silences
+// everything but errors, docs/design.md section 2.2).
 void warn(const std::string& message);
 
 }  // namespace foldkit::cli

@@ -11,6 +11,7 @@
 
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 
 namespace foldkit::cli {
 namespace {
@@ -19,6 +20,8 @@ int g_threads = 0;
 std::string g_name = "foldkit";
 // Declared outputs: option name and the string the parser fills.
 std::vector<std::pair<std::string, std::string*>> g_outputs;
+// Deprecated spellings: the option and the name to use instead.
+std::vector<std::pair<const CLI::Option*, std::string>> g_deprecated;
 
 void check_declared_outputs() {
   std::map<std::string, std::string> seen;  // canonical path -> option
@@ -64,6 +67,12 @@ CLI::Option* add_output(CLI::App& app, const std::string& names, std::string& pa
   return o;
 }
 
+CLI::Option* deprecate(CLI::Option* old_spelling, const std::string& current) {
+  old_spelling->group("");  // not listed by --help
+  g_deprecated.emplace_back(old_spelling, current);
+  return old_spelling;
+}
+
 void check_output(const std::string& path) {
   if (path.empty()) throw UsageError("empty output path");
   if (path == "-") return;
@@ -89,7 +98,7 @@ void info(const std::string& message) {
   if (!g_quiet) std::cerr << g_name << ": " << message << "\n";
 }
 void warn(const std::string& message) {
-  std::cerr << g_name << ": warning: " << message << "\n";
+  if (!g_quiet) std::cerr << g_name << ": warning: " << message << "\n";
 }
 
 }  // namespace foldkit::cli
@@ -98,13 +107,21 @@ int main(int argc, char** argv) {
   using namespace foldkit;
   const cli::ToolSpec s = cli::spec();
   cli::g_name = s.name;
+  set_command_line(argc, argv);
+  // Exit 2 with one format for every usage error, whether CLI11 or the tool
+  // found it (docs/design.md section 2.2).
+  const auto usage_error = [&](const std::string& message) {
+    std::cerr << s.name << ": error: " << message << "\n"
+              << "Run '" << s.name << " --help' for usage.\n";
+    return 2;
+  };
   CLI::App app{s.summary + (s.description.empty() ? "" : "\n\n" + s.description), s.name};
   if (!s.references.empty()) {
     std::string refs = "\nReferences:\n";
     for (const auto& r : s.references) refs += "  " + r + "\n";
     app.footer(refs);
   }
-  app.set_version_flag("--version", std::string(s.name) + " (foldkit) " + FOLDKIT_VERSION);
+  app.set_version_flag("--version", std::string(s.name) + " (foldkit) " + foldkit_version());
   app.add_flag("-q,--quiet", cli::g_quiet, "no progress or messages on stderr");
   app.add_flag("-f,--force", cli::g_force, "overwrite existing outputs");
   cli::g_threads = omp_get_max_threads();
@@ -119,30 +136,49 @@ int main(int argc, char** argv) {
         [](std::string& text) -> std::string {
           char* end = nullptr;
           const double v = std::strtod(text.c_str(), &end);
-          if (end != text.c_str() && !std::isfinite(v))
-            return "must be a finite number, got " + text;
+          if (end == text.c_str() || *end != '\0') return "must be a number, got '" + text + "'";
+          if (!std::isfinite(v)) return "must be a finite number, got " + text;
           return {};
         },
         "");
-    for (CLI::Option* o : app.get_options())
+    // Integer options: a number first, so "abc" is not reported as out of range.
+    const CLI::Validator integer(
+        [](std::string& text) -> std::string {
+          char* end = nullptr;
+          (void)std::strtoll(text.c_str(), &end, 10);
+          if (end == text.c_str() || *end != '\0') return "must be an integer, got '" + text + "'";
+          return {};
+        },
+        "");
+    for (CLI::Option* o : app.get_options()) {
       // transform() puts the check first, ahead of the tool's range checks.
-      if (o->get_type_name().find("FLOAT") != std::string::npos) o->transform(finite);
+      const std::string type = o->get_type_name();
+      if (type.find("FLOAT") != std::string::npos)
+        o->transform(finite);
+      else if (type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0)
+        o->transform(integer);
+    }
     app.parse(argc, argv);
+    for (const auto& [old_spelling, current] : cli::g_deprecated)
+      if (old_spelling->count() > 0)
+        cli::warn(old_spelling->get_name() + " is deprecated; use " + current);
     cli::check_declared_outputs();
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    return usage_error(e.what());
   } catch (const std::exception& e) {
-    std::cerr << s.name << ": error: " << e.what() << "\n";
-    return 2;
+    return usage_error(e.what());
   }
   omp_set_num_threads(cli::g_threads);
   try {
     cli::run();
   } catch (const UsageError& e) {
-    std::cerr << s.name << ": error: " << e.what() << "\n";
-    std::cerr << "Run '" << s.name << " --help' for usage.\n";
-    return 2;
+    return usage_error(e.what());
   } catch (const Error& e) {
     std::cerr << s.name << ": error: " << e.what() << "\n";
     return 1;

@@ -1,5 +1,7 @@
 #include "io/mesh_io.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <sstream>
 
@@ -44,6 +46,12 @@ std::string known_extensions() {
   for (const auto* f : part_formats())
     for (const auto& e : f->extensions) s += " " + e;
   return s;
+}
+// An existing file that is not a regular one (/dev/null, a FIFO): outputs
+// are written through to it (docs/design.md section 2.4).
+bool is_special_file(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
 }
 std::string lowercase(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -123,8 +131,9 @@ void write_mesh(const Mesh& mesh, const std::string& path, const std::string& fo
     if (!format.empty()) {
       fmt = find_format(format);
       if (!fmt) throw Error("unknown format '" + format + "' (known: " + known_extensions() + ")");
-    } else if (path == "-") {
-      fmt = &vtu_format();
+    } else if (path == "-" || (!part_format_for(path) && !find_format(extension_of(path)) &&
+                               is_special_file(path))) {
+      fmt = &vtu_format();  // stdout, /dev/null, a FIFO: no extension to go by
     } else {
       fmt = &format_for_path(path);
     }

@@ -133,11 +133,15 @@ State state_from_mesh(const Mesh& m) {
 }
 
 State read_state(const std::string& path) {
-  return with_context("reading " + path, [&] { return state_from_mesh(read_mesh(path)); });
+  // read_mesh names the file in its own errors; only the state checks need
+  // the frame here (one frame per layer, docs/design.md section 2.3).
+  const Mesh m = read_mesh(path);
+  return with_context("reading " + (path == "-" ? std::string("stdin") : path),
+                      [&] { return state_from_mesh(m); });
 }
 
 void write_state(const State& s, const std::string& path) {
-  with_context("writing " + path, [&] { write_mesh(state_to_mesh(s), path); });
+  write_mesh(state_to_mesh(s), path);  // names the file in its errors
 }
 
 }  // namespace foldkit

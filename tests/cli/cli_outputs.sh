@@ -6,7 +6,7 @@
 $BIN/shape-gen icosphere --subdivisions 1 -q -o s.vtu
 # /dev/null is accepted without --force and stays a character device.
 $BIN/gi s.vtu -o /dev/null || fail "gi -o /dev/null refused"
-$BIN/mesh-convert s.vtu --format vtu -q -o /dev/null --force || fail "mesh-convert -o /dev/null --force failed"
+$BIN/mesh-convert s.vtu --mesh-format vtu -q -o /dev/null || fail "mesh-convert -o /dev/null failed"
 [ -c /dev/null ] || fail "/dev/null is no longer a character device"
 # An existing regular file needs --force; nothing is written without it.
 echo keep > out.json

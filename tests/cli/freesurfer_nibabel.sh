@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # FreeSurfer surfaces and curv files written by nibabel (not by foldkit) are
 # read by mesh-convert with the same values; a surface written by
-# mesh-convert --format freesurfer is read by nibabel.
+# mesh-convert --mesh-format freesurfer is read by nibabel.
 source "${BASH_SOURCE%/*}/helpers/common.sh"
 $PY -c "import nibabel" 2>/dev/null || fail "python3-nibabel missing (run scripts/deps.sh)"
 "$BIN/shape-gen" icosphere --subdivisions 2 --radius 30 -o ico.off --quiet
@@ -18,7 +18,7 @@ np.save("v.npy", v.astype(np.float32)); np.save("f.npy", f)
 PY
 "$BIN/mesh-convert" lh.white --curv lh.sulc -o lh.gii --summary --quiet 2>summary.txt
 grep -q "^162 points 320 cells triangles" summary.txt || { cat summary.txt; fail "summary"; }
-"$BIN/mesh-convert" lh.white -o lh.pial --format freesurfer --quiet
+"$BIN/mesh-convert" lh.white -o lh.pial --mesh-format freesurfer --quiet
 $PY - <<'PY' || fail "values differ"
 import numpy as np, nibabel as nib, nibabel.freesurfer as fs
 v, f = np.load("v.npy"), np.load("f.npy")
