@@ -386,7 +386,10 @@ enum class Part { All, Geometry, Shape, Label };
 // The structure entries Workbench looks for on the POINTSET array and on
 // metric and label files: the mesh's own metadata, else the primary
 // structure from the hemisphere field (surface-extract: 0 both, 1 left,
-// 2 right).
+// 2 right), else "Other": a mesh that does not say it is a cortex (a
+// sphere, an imported surface) gets Workbench's structure for anything
+// else, rather than none, which Workbench shows as "Invalid"
+// (docs/design.md section 3.2).
 MetaMap structure_of(const Mesh& m) {
   MetaMap s;
   for (const char* k :
@@ -399,6 +402,7 @@ MetaMap structure_of(const Mesh& m) {
     if (h == 0) s["AnatomicalStructurePrimary"] = "Cortex";
     if (h == 1) s["AnatomicalStructurePrimary"] = "CortexLeft";
     if (h == 2) s["AnatomicalStructurePrimary"] = "CortexRight";
+    if (!s.count("AnatomicalStructurePrimary")) s["AnatomicalStructurePrimary"] = "Other";
   }
   return s;
 }

@@ -33,7 +33,16 @@ struct SpangyReportInput {
   SpangyTimings timings;
   std::optional<EigenSolveStats> solver;  // its counts, when the eigenpairs were solved for
   double memory_estimate_gib = 0;
+  // The N coefficients C_i = H^T B phi_i; written per eigenpair only when set
+  // (spangy --coefficients).
+  std::optional<Eigen::VectorXd> coefficients;
 };
+
+// Band k's name and nominal eigenvalue bounds (1/mm^2): "B0" [0, 0]; "Bk"
+// [l1 4^(k-1), l1 4^k] for k >= 1 (spectral_bands; the last band ends at
+// lambda_max, below its upper bound).
+std::string band_name(int k);
+std::array<double, 2> band_lambda_range(int k, double lambda_1);
 
 // Keys in this order: surface, vertices, area_mm2, GA (or null), eigenpairs
 // (N), lambda_1, lambda_max, curvature, clipped_vertices, band_ranges
@@ -43,7 +52,19 @@ struct SpangyReportInput {
 // that sum is not positive), folding_power (B4 + B5 + B6, null with fewer
 // than 7 bands), parcels ({band, positive, negative} for bands 1..), sum_c2,
 // integral_h2, timings_s, eigen_solver (slices, operator_applies, restarts;
-// only with `solver`), memory_estimate_gib.
+// only with `solver`), memory_estimate_gib; then bands (one object per band:
+// name, lambda_range (band_lambda_range), eigenpairs (band_ranges' pair),
+// wavelength_mm, power, relative_power: the band_* arrays above gathered by
+// band, with names), and coefficients ({lambda: [N], c: [N]}, only with
+// in.coefficients).
 nlohmann::ordered_json spangy_report(const SpangyReportInput& in);
+
+// spangy --format csv: one row per band after the header
+//   band,name,lambda_min,lambda_max,first,last,wavelength_max_mm,
+//   wavelength_min_mm,power,relative_power
+// (lambda in 1/mm^2, as in the JSON's bands; empty cells where the JSON has
+// null). Numbers with 17 significant digits; no provenance comment (the
+// tool adds it).
+std::string spangy_bands_csv(const SpangyReportInput& in);
 
 }  // namespace foldkit

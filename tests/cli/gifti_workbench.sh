@@ -29,6 +29,11 @@ grep -Eq '^Type: +Surface' lh.surf.gii.txt || fail "lh.surf.gii is not a Surface
 grep -Eq '^Structure: +CortexLeft' lh.surf.gii.txt || fail "lh.surf.gii: structure not CortexLeft"
 grep -Eq '^Surface Type \(Primary\): +Anatomical' lh.surf.gii.txt || fail "lh.surf.gii: not Anatomical"
 grep -Eq '^Surface Type \(Secondary\): +Pial' lh.surf.gii.txt || fail "lh.surf.gii: not Pial"
+# A mesh without a hemisphere field (shape-gen's sphere) is "Other" to
+# Workbench, not "Invalid" (docs/design.md section 3.2).
+"$BIN/shape-gen" icosphere --subdivisions 2 -o sphere.surf.gii --quiet
+info sphere.surf.gii
+grep -Eq '^Structure: +Other' sphere.surf.gii.txt || fail "sphere.surf.gii: structure not Other"
 info v.surf.gii
 grep -Eq '^Structure: +CortexLeft' v.surf.gii.txt || fail "v.surf.gii: structure"
 info v.shape.gii

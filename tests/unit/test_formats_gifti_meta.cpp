@@ -55,6 +55,8 @@ TEST(GiftiMeta, HemisphereFieldGivesTheStructureOnThePointset) {
   EXPECT_NE(to_bytes(gifti_surface_format(), m).find("CortexRight"), std::string::npos);
   m.set_field("hemisphere", 0);
   EXPECT_NE(to_bytes(gifti_surface_format(), m).find("<Value>Cortex</Value>"), std::string::npos);
+  m.field_data.erase("hemisphere");  // no hemisphere: Workbench's "Other", not "Invalid"
+  EXPECT_NE(to_bytes(gifti_surface_format(), m).find("<Value>Other</Value>"), std::string::npos);
   m.metadata["AnatomicalStructurePrimary"] = "Cerebellum";  // explicit wins
   EXPECT_NE(to_bytes(gifti_surface_format(), m).find("<Value>Cerebellum</Value>"),
             std::string::npos);

@@ -2,6 +2,7 @@
 // one with 7 bands (folding power).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "spectral/spangy_report.hpp"
@@ -43,7 +44,45 @@ TEST(SpangyReport, SmallSpectrum) {
                 "{\"band\":2,\"positive\":3,\"negative\":4}],\"sum_c2\":8.0,\"integral_h2\":8.5,"
                 "\"timings_s\":{\"curvature\":0.5,\"assembly\":0.25,\"factorisation\":0.125,"
                 "\"eigen_solve\":1.0,\"spectrum\":2.0,\"total\":4.0},"
-                "\"memory_estimate_gib\":0.75}");
+                "\"memory_estimate_gib\":0.75,\"bands\":["
+                "{\"name\":\"B0\",\"lambda_range\":[0.0,0.0],\"eigenpairs\":[0,0],"
+                "\"wavelength_mm\":[null,null],\"power\":4.0,\"relative_power\":null},"
+                "{\"name\":\"B1\",\"lambda_range\":[1.0,4.0],\"eigenpairs\":[1,3],"
+                "\"wavelength_mm\":[" +
+                nlohmann::json(2 * M_PI).dump() + "," + nlohmann::json(M_PI).dump() +
+                "],\"power\":1.0,\"relative_power\":0.25},"
+                "{\"name\":\"B2\",\"lambda_range\":[4.0,16.0],\"eigenpairs\":[4,5],"
+                "\"wavelength_mm\":[" +
+                nlohmann::json(2 * M_PI / 3).dump() + "," + nlohmann::json(M_PI / 2).dump() +
+                "],\"power\":3.0,\"relative_power\":0.75}]}");
+}
+
+TEST(SpangyReport, BandNamesAndNominalLambdaRanges) {
+  EXPECT_EQ(band_name(0), "B0");
+  EXPECT_EQ(band_name(6), "B6");
+  EXPECT_EQ(band_lambda_range(0, 0.5), (std::array<double, 2>{0.0, 0.0}));
+  EXPECT_EQ(band_lambda_range(1, 0.5), (std::array<double, 2>{0.5, 2.0}));
+  EXPECT_EQ(band_lambda_range(6, 0.5), (std::array<double, 2>{512.0, 2048.0}));  // 0.5 4^5, 4^6
+}
+
+TEST(SpangyReport, CoefficientsOnlyWhenAsked) {
+  SpangyReportInput in = small();
+  EXPECT_FALSE(spangy_report(in).contains("coefficients"));
+  in.coefficients = Eigen::VectorXd::LinSpaced(6, 0.5, 3.0);  // 0.5 1 1.5 2 2.5 3
+  const nlohmann::ordered_json j = spangy_report(in);
+  EXPECT_EQ(j["coefficients"].dump(),
+            "{\"lambda\":[0.0,1.0,1.0,4.0,9.0,16.0],\"c\":[0.5,1.0,1.5,2.0,2.5,3.0]}");
+}
+
+TEST(SpangyReport, BandsCsv) {
+  SpangyReportInput in = small();
+  in.eigenvalues << 0, 1, 1, 4, 4, 16;  // B2 from index 4: wavelengths pi and pi/2
+  EXPECT_EQ(spangy_bands_csv(in),
+            "band,name,lambda_min,lambda_max,first,last,wavelength_max_mm,wavelength_min_mm,"
+            "power,relative_power\n"
+            "0,B0,0,0,0,0,,,4,\n"
+            "1,B1,1,4,1,3,6.2831853071795862,3.1415926535897931,1,0.25\n"
+            "2,B2,4,16,4,5,3.1415926535897931,1.5707963267948966,3,0.75\n");
 }
 
 TEST(SpangyReport, GaSolverEmptyBandAndZeroPowers) {
