@@ -19,12 +19,13 @@ expect_error 2 "output 'adir' is a directory" -- $BIN/gi s.vtu -o adir
 expect_error 2 "name the same file" -- $BIN/spangy s.vtu -o a.json --vertex-out ./a.json
 [ -e a.json ] && fail "a.json written although the command was refused"
 expect_error 2 "both write to stdout" -- $BIN/volume-fit s.vtu -o - --csv-out -
-# NaN and infinity are refused at parse time, naming the option.
-expect_error 2 "^--to-ga: must be a finite number, got nan" -- $BIN/grow s.vtu --to-ga nan -o g.vtu
-expect_error 2 "^--radius: .*(finite|range)" -- $BIN/shape-gen icosphere --radius inf -o r.vtu
-expect_error 2 "^--max-memory-gib: must be a finite number, got -inf" -- \
+# NaN and infinity are refused at parse time, naming the option, in the one
+# usage-error format (docs/design.md section 2.2).
+expect_error 2 "^grow: error: --to-ga: must be a finite number, got nan" -- $BIN/grow s.vtu --to-ga nan -o g.vtu
+expect_error 2 "^shape-gen: error: --radius: .*(finite|range)" -- $BIN/shape-gen icosphere --radius inf -o r.vtu
+expect_error 2 "^spangy: error: --max-memory-gib: must be a finite number, got -inf" -- \
   $BIN/spangy s.vtu --max-memory-gib -inf -o m.json
-expect_error 2 "^--alpha: must be a finite number, got NaN" -- $BIN/grow s.vtu --to-ga 23 --alpha NaN -o g.vtu
+expect_error 2 "^grow: error: --alpha: must be a finite number, got NaN" -- $BIN/grow s.vtu --to-ga 23 --alpha NaN -o g.vtu
 # --help cites the papers a tool implements.
 $BIN/spangy --help | grep -q "^References:" || fail "spangy --help lacks References"
 $BIN/spangy --help | grep -q "Germanaud" || fail "spangy --help does not cite Germanaud 2012"

@@ -7,23 +7,25 @@
 source "${BASH_SOURCE%/*}/helpers/common.sh"
 "$BIN/mesh-prep" -q -o s22.vtu --surface-spacing 0.1
 G=("$BIN/grow" -q --threads 1 s22.vtu --alpha 8 --thickness-mm 4.5)
+# Without --quiet where warnings are looked for (--quiet silences them).
+L=("$BIN/grow" --threads 1 s22.vtu --alpha 8 --thickness-mm 4.5)
 pairs() {
   "$BIN/surface-extract" -q "$1" -o "$1.surf.vtu"
   "$BIN/surface-check" "$1.surf.vtu" | jq .self_intersecting_pairs
 }
 "${G[@]}" --to-ga 28 --no-contact -o off.vtu
-"${G[@]}" --to-ga 28 -o on.vtu 2>err.txt
-[ -s err.txt ] && fail "default contact warns: $(cat err.txt)"
+"${L[@]}" --to-ga 28 -o on.vtu 2>err.txt
+grep -q "warning" err.txt && fail "default contact warns: $(cat err.txt)"
 off=$(pairs off.vtu) on=$(pairs on.vtu)
 [ "$off" -gt 0 ] || fail "no interpenetration without contact ($off pairs): the scene does not fold"
 [ "$on" -eq 0 ] || fail "$on intersecting triangle pairs with contact on"
 # kc 10000 (kc dt_scale^2 far above 300): warned, then the blow-up error.
 expect_error 1 "numerical failure at step [0-9]+ \(GA 2[0-9.]+\)" -- \
-  "${G[@]}" --to-ga 28 --contact-stiffness 10000 -o x.vtu
+  "${L[@]}" --to-ga 28 --contact-stiffness 10000 -o x.vtu
 grep -q "warning: --contact-stiffness 10000 with --dt-scale 1: kc dt_scale^2 is above 300" err.txt ||
   fail "no stiffness warning: $(cat err.txt)"
 [ -e x.vtu ] && fail "output written after a blow-up"
 # Too soft a penalty is warned about.
-"${G[@]}" --to-ga 22.05 --contact-stiffness 0.1 -o soft.vtu 2>err.txt
+"${L[@]}" --to-ga 22.05 --contact-stiffness 0.1 -o soft.vtu 2>err.txt
 grep -q "warning: --contact-stiffness 0.1 is below 1" err.txt || fail "no softness warning"
 exit 0

@@ -14,7 +14,7 @@ expect_error 1 "parameters differ.*--bulk" -- "$BIN/grow" s223.vtu --to-ga 22.4 
 [ -e x.vtu ] && fail "an output was written on error"
 # Same values as stored are accepted; an explicit override is allowed.
 "$BIN/grow" -q s223.vtu --to-ga 22.35 -o ok.vtu --thickness-mm 2.48 --bulk 5
-"$BIN/grow" -q s223.vtu --to-ga 22.35 -o ok2.vtu --thickness-mm 1.98 --override-params 2>err.txt
+"$BIN/grow" s223.vtu --to-ga 22.35 -o ok2.vtu --thickness-mm 1.98 --override-params 2>err.txt
 grep -q "overriding" err.txt || fail "no override warning"
 # A state without its velocity array.
 sed '/Name="velocity"/,/<\/DataArray>/d' s22.vtu > novel.vtu

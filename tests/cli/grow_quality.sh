@@ -57,13 +57,13 @@ grep -q "numerical failure" err.txt && fail "refusal came after stepping"
 [ -e x.vtu ] && fail "output written on error"
 # Cortical thickness: warned below 0.5 mesh spacings, once (first segment).
 "$BIN/mesh-prep" -q -o s08.vtu --surface-spacing 0.08
-"$BIN/grow" -q s08.vtu --to-ga 22.05 -o t1.vtu --thickness-mm 2.48 2>err.txt
-[ -s err.txt ] && fail "default settings at spacing 0.08 (Hi/a 0.54) print: $(cat err.txt)"
-"$BIN/grow" -q s08.vtu --to-ga 22.05 -o t2.vtu --thickness-mm 1.48 2>err.txt
+"$BIN/grow" s08.vtu --to-ga 22.05 -o t1.vtu --thickness-mm 2.48 2>err.txt
+grep -q "warning" err.txt && fail "default settings at spacing 0.08 (Hi/a 0.54) print: $(cat err.txt)"
+"$BIN/grow" s08.vtu --to-ga 22.05 -o t2.vtu --thickness-mm 1.48 2>err.txt
 grep -q "warning: initial cortical thickness 1.48 mm is 0.32 mesh spacings" err.txt ||
   fail "no thickness warning: $(cat err.txt)"
-"$BIN/grow" -q t2.vtu --to-ga 22.1 -o t3.vtu 2>err.txt
-[ -s err.txt ] && fail "second segment warns again: $(cat err.txt)"
+"$BIN/grow" t2.vtu --to-ga 22.1 -o t3.vtu 2>err.txt
+grep -q "warning" err.txt && fail "second segment warns again: $(cat err.txt)"
 # The shared meshes are not refused; brain_simp_red.mesh has surfaces closer
 # than the contact distance in its reference state: told, and (rest gaps,
 # docs/design.md section 4.7) it runs, as it does without contact.

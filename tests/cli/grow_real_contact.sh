@@ -30,8 +30,7 @@ for f in brain_simp_red.mesh dhcpbrain_ras_iso_fine.mesh lh.gii; do
     if [ "$ga" = 22.1 ]; then
       # Row of step 1: the state after one step from rest, max |x - X| in
       # model units (hc is 0.010 to 0.014 on these meshes).
-      awk -F, 'NR == 3 { exit !($6 < 1e-6) }' \
-        "log.$f.$ga.csv" || fail "$f: the first step moves the stress-free start"
+      grep -v '^#' "log.$f.$ga.csv" | awk -F, 'NR == 3 { exit !($6 < 1e-6) }' || fail "$f: the first step moves the stress-free start"
     fi
     grep -v '^#' "log.$f.$ga.csv" | awk -F, 'NR > 1 && $7 != 0 { exit 1 }' || fail "$f: inverted tets by $ga"
     if [ $have_meshio = 1 ]; then
