@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <tuple>
 
 #include "core/cli.hpp"
 #include "core/error.hpp"
@@ -20,8 +21,8 @@ int g_threads = 0;
 std::string g_name = "foldkit";
 // Declared outputs: option name and the string the parser fills.
 std::vector<std::pair<std::string, std::string*>> g_outputs;
-// Deprecated spellings: the option and the name to use instead.
-std::vector<std::pair<const CLI::Option*, std::string>> g_deprecated;
+// Deprecated spellings: the option, its spelling and the name to use instead.
+std::vector<std::tuple<const CLI::Option*, std::string, std::string>> g_deprecated;
 
 void check_declared_outputs() {
   std::map<std::string, std::string> seen;  // canonical path -> option
@@ -68,8 +69,9 @@ CLI::Option* add_output(CLI::App& app, const std::string& names, std::string& pa
 }
 
 CLI::Option* deprecate(CLI::Option* old_spelling, const std::string& current) {
+  // The name first: CLI11 gives hidden options (group "") an empty name.
+  g_deprecated.emplace_back(old_spelling, old_spelling->get_name(), current);
   old_spelling->group("");  // not listed by --help
-  g_deprecated.emplace_back(old_spelling, current);
   return old_spelling;
 }
 
@@ -159,9 +161,8 @@ int main(int argc, char** argv) {
         o->transform(integer);
     }
     app.parse(argc, argv);
-    for (const auto& [old_spelling, current] : cli::g_deprecated)
-      if (old_spelling->count() > 0)
-        cli::warn(old_spelling->get_name() + " is deprecated; use " + current);
+    for (const auto& [old_spelling, old_name, current] : cli::g_deprecated)
+      if (old_spelling->count() > 0) cli::warn(old_name + " is deprecated; use " + current);
     cli::check_declared_outputs();
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
