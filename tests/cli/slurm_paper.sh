@@ -130,7 +130,9 @@ same slurm
 # sbatch --wait instead of srun: same bytes, job output shown from its log.
 sweep sbatch EXEC=slurm SLURM_SUBMIT=sbatch > sbatch.log 2>&1 || { cat sbatch.log; fail "sbatch sweep failed"; }
 grep -q "slurm: foldkit-Hi5.96-grow-22.5-23: sbatch" sbatch.log || fail "the sbatch sweep did not use sbatch"
-[ -s sbatch/w/slurm/foldkit-Hi2.48-spangy-23.out ] || fail "sbatch left no job log"
+# (-e, not -s: the tools run with --quiet, which now silences their warnings too,
+# so a job may print nothing.)
+[ -e sbatch/w/slurm/foldkit-Hi2.48-spangy-23.out ] || fail "sbatch left no job log"
 same sbatch
 
 # The job-array recipe (no make on the login node): one task per thickness,
