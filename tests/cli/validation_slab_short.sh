@@ -16,7 +16,7 @@ jq -e '(.g - (1 + 2 * .t / (1 + (-10 | exp)))) | fabs < 1e-12' m.json >/dev/null
 jq -e '(.strain - (1 - 1 / .g)) | fabs < 1e-12' m.json >/dev/null || fail "bad strain"
 jq -e '.top_nodes == 25 and (.length - 0.24 | fabs) < 1e-12 and .thickening > 0' m.json >/dev/null \
   || fail "bad profile: $(cat m.json)"
-[ "$(wc -l <p.csv)" -eq 26 ] || fail "profile has $(wc -l <p.csv) lines"
+[ "$(grep -vc "^#" p.csv)" -eq 26 ] || fail "profile has $(grep -vc "^#" p.csv) lines besides its provenance"
 if $PY -c "import meshio" 2>/dev/null; then
   $PY - <<'PY' || fail "boundary conditions violated"
 import meshio, numpy as np
