@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/format_number.hpp"
 #include "core/progress.hpp"
+#include "core/provenance.hpp"
 #include "io/checkpoint.hpp"
 #include "io/state_io.hpp"
 #include "model/grow_report.hpp"
@@ -93,6 +94,7 @@ std::ofstream open_log() {
   if (opt.log.empty()) return log;
   log.open(opt.log);
   if (!log) throw Error("cannot open log file '" + opt.log + "'");
+  log << csv_provenance_comment();
   log << "step,t,GA,kinetic_energy,elastic_energy,max_displacement,inverted_tets,contact_pairs,"
          "substep_level\n";
   return log;
@@ -307,7 +309,7 @@ void run() {
     const GrowSegment g{
         opt.input,      opt.output,     ga_from,          opt.to_ga, n0,       n1,        dt,
         s.mesh_spacing, sim.num_tets(), sim.num_points(), secs,      inverted, stability, sub};
-    write_file_atomic(opt.report, grow_report(g).dump(2) + "\n");
+    write_file_atomic(opt.report, json_with_provenance(grow_report(g).dump(2) + "\n"));
   }
   // The output holds everything the checkpoint did; a kill before this line
   // leaves a checkpoint that a rerun with --force resumes from.

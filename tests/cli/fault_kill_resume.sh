@@ -13,7 +13,7 @@ args=(slab.vtu --to-ga 22.012 --thickness-mm 0.59 --thickening-mm 0 --threads 2)
 TIMEFORMAT='%3U %3S'
 mkdir ref
 { time "$BIN/grow" -q "${args[@]}" -o ref/out.vtu --checkpoint ref/ck.vtu --checkpoint-every 3; } 2>cpu.txt
-cmp whole.vtu ref/out.vtu || fail "writing checkpoints changed the result"
+same_data whole.vtu ref/out.vtu || fail "writing checkpoints changed the result"
 run_ticks=$(awk -v hz="$(getconf CLK_TCK)" '{ printf "%d", ($1 + $2) * hz }' cpu.txt)
 [ "$run_ticks" -gt 0 ] || fail "could not measure the run's CPU time: $(cat cpu.txt)"
 ticks_of() { awk '{ sub(/^.*\) /, ""); print $12 + $13 }' "/proc/$1/stat" 2>/dev/null || echo -1; }
@@ -61,5 +61,5 @@ resumed=$(grep -c 'resuming from checkpoint' grow.err || true)
 echo "$kills kills, $resumed resumed runs"
 [ "$resumed" -ge 1 ] || fail "no run resumed from a checkpoint"
 [ ! -e run/ck.vtu ] || fail "the checkpoint was not removed after the output was written"
-cmp whole.vtu run/out.vtu || fail "resumed result differs from the uninterrupted run"
+same_data whole.vtu run/out.vtu || fail "resumed result differs from the uninterrupted run"
 exit 0
