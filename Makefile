@@ -66,6 +66,14 @@ $(BUILD)/lib/spectral/sparse_ldlt.o: override CPPFLAGS += -DFOLDKIT_CHOLMOD=1
 $(BUILD)/lib/compare/mesh_compare.o: override CXXFLAGS += -Wno-restrict
 $(BUILD)/lib/measure/volume_fit.o: override CXXFLAGS += -Wno-maybe-uninitialized
 
+# The force passes, one object per instruction set, chosen at run time
+# (lib/model/force_passes.hpp, core/simd_path.hpp): each resets -march so
+# that the choice does not depend on OPT (a generic-x86-64 build still gets
+# its AVX2 and AVX-512 code, a -march=native build still its scalar one).
+$(BUILD)/lib/model/force_passes_scalar.o: override CXXFLAGS += -march=x86-64 -mtune=generic -fno-tree-vectorize
+$(BUILD)/lib/model/force_passes_avx2.o: override CXXFLAGS += -march=x86-64-v3 -mtune=generic
+$(BUILD)/lib/model/force_passes_avx512.o: override CXXFLAGS += -march=x86-64-v4 -mtune=generic -mprefer-vector-width=512
+
 $(LIBA): $(LIB_OBJ)
 	@flock $@.lock sh -c 'rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@'
 

@@ -19,6 +19,7 @@
 #pragma once
 #include <vector>
 
+#include "core/simd_path.hpp"
 #include "mesh/incidence.hpp"
 #include "mesh/mesh.hpp"
 #include "model/state.hpp"
@@ -46,6 +47,11 @@ class ElasticBody {
   Eigen::Index num_points() const { return nv_; }
   Eigen::Index num_tets() const { return nt_; }
 
+  // The instruction set of the force passes (force_passes.hpp): simd_path()
+  // (FOLDKIT_SIMD) unless set; set_simd_path throws Error if the CPU lacks it.
+  SimdPath simd() const { return path_; }
+  void set_simd_path(SimdPath p);
+
  private:
   static constexpr int kLanes = 8;
   Eigen::Index nv_, nt_, ntp_;  // ntp_: nt_ rounded up to whole blocks
@@ -53,6 +59,7 @@ class ElasticBody {
   Incidence inc_;
   ModelParams p_;
   bool iso_;
+  SimdPath path_;
   // Tets are processed in blocks of kLanes (vectorised across tets); the
   // last block is padded with copies of the last tet, whose results are
   // never gathered.

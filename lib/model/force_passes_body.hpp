@@ -1,0 +1,381 @@
+// The passes of ElasticBody::forces(), included once by each of
+// force_passes_{scalar,avx2,avx512}.cpp (force_passes.hpp says why); not a
+// header to include anywhere else. The including file defines
+//   FOLDKIT_FP_ENTRY   the name of the entry function
+//   FOLDKIT_FP_SUB     tets per inner (vectorised) loop: 8 fills an AVX-512
+//                      register, 4 an AVX2 one; with 8 on AVX2 every value
+//                      takes two of the 16 registers and the kernel spills
+//   FOLDKIT_FP_VECTOR  1: the inner loops are `omp simd`; 0: plain loops
+// Everything here has internal linkage, so the vector builds' code is never
+// shared with another translation unit; it includes no Eigen.
+#include <bit>
+#include <cstdint>
+#include <cstring>
+
+#include "model/force_passes.hpp"
+
+#if FOLDKIT_FP_VECTOR
+#define FOLDKIT_FP_SIMD_SUM _Pragma("omp simd reduction(+ : inv)")
+#define FOLDKIT_FP_SIMD_OR _Pragma("omp simd reduction(| : irregular)")
+#else
+#define FOLDKIT_FP_SIMD_SUM
+#define FOLDKIT_FP_SIMD_OR
+#endif
+
+namespace foldkit {
+
+namespace {
+constexpr int kBlock = kForceBlock;
+constexpr int kSub = FOLDKIT_FP_SUB;
+static_assert(kBlock % kSub == 0);
+
+// g = 1 + alpha(t) gm (tangential_growth of growth_model.hpp, here with
+// internal linkage).
+inline double growth_g(double amplitude, double gm) {
+  return 1.0 + amplitude * gm;
+}
+
+// exp(z) for z in [-746, 40] to a few ulp, branch-free so that it
+// vectorises across tets: z = k ln2 + r, |r| <= ln2 / 2, exp(r) by its
+// degree-13 Taylor polynomial (truncation below 1e-17), times 2^k built in
+// the exponent bits.
+inline double exp_small(double z) {
+  constexpr double log2e = 1.4426950408889634, ln2_hi = 6.93147180369123816490e-01,
+                   ln2_lo = 1.90821492927058770002e-10, shifter = 6755399441055744.0;  // 1.5 2^52
+  z = z < -700.0 ? -700.0 : z;
+  const double kd = z * log2e + shifter;
+  const double k = kd - shifter;
+  const double r = (z - k * ln2_hi) - k * ln2_lo;
+  double p = 1.0 / 6227020800.0;
+  p = p * r + 1.0 / 479001600.0;
+  p = p * r + 1.0 / 39916800.0;
+  p = p * r + 1.0 / 3628800.0;
+  p = p * r + 1.0 / 362880.0;
+  p = p * r + 1.0 / 40320.0;
+  p = p * r + 1.0 / 5040.0;
+  p = p * r + 1.0 / 720.0;
+  p = p * r + 1.0 / 120.0;
+  p = p * r + 1.0 / 24.0;
+  p = p * r + 1.0 / 6.0;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  p = p * r + 1.0;
+  // The low bits of kd hold k (two's complement); 2^k = (k + 1023) << 52.
+  const std::uint64_t kb = std::bit_cast<std::uint64_t>(kd);
+  const double two_k = std::bit_cast<double>((kb + 1023) << 52);
+  return p * two_k;
+}
+
+// gm of growth_model.hpp with exp_small (same cut-off beyond z = 40).
+inline double grey_matter_fast(double ybar, double H_inv, double gr) {
+  const double z = 10.0 * (ybar * H_inv - 1.0);
+  const double gm = gr / (1.0 + exp_small(z > 40.0 ? 40.0 : z));
+  return z > 40.0 ? 0.0 : gm;
+}
+
+// inverse_cbrt (tet_mechanics.hpp) with the first guess's i / 3 done in
+// double arithmetic, which vectorises; the guess is as good.
+inline double inverse_cbrt_v(double J) {
+  const std::int64_t i = std::bit_cast<std::int64_t>(J);
+  const std::int64_t i3 = static_cast<std::int64_t>(static_cast<double>(i) * (1.0 / 3.0));
+  double y = std::bit_cast<double>(static_cast<std::int64_t>(0x553ef0ff289dd796LL) - i3);
+  constexpr double third = 1.0 / 3.0;
+  for (int k = 0; k < 4; ++k) y = y * (4.0 - J * y * y * y) * third;
+  return y;
+}
+
+// Pass 1 (tets): current and grown reference volumes, gm; adds the
+// inverted tets to `inverted`. Called inside the parallel region.
+inline void tet_volumes(const ForcePass& c, long& inverted) {
+  const double* xp = c.x;
+  const int* tp = c.nodes;
+  const double *vref = c.vref, *ybar = c.ybar, *gr = c.gr;
+  double *vv = c.vv, *gmv = c.gm;
+  const double H_inv = c.H_inv, amp = c.amp;
+  const int nt = c.nt, nb = c.nb;
+  const bool iso = c.iso;
+#pragma omp for schedule(static) reduction(+ : inverted)
+  for (int b = 0; b < nb; ++b) {
+    const int e0 = b * kBlock;
+    long inv = 0;
+    for (int h = 0; h < kBlock; h += kSub) {
+      FOLDKIT_FP_SIMD_SUM
+      for (int l = h; l < h + kSub; ++l) {
+        const int e = e0 + l;
+        const int* nd = tp + 4 * e;
+        const double* p0 = xp + 3 * nd[0];
+        const double* p1 = xp + 3 * nd[1];
+        const double* p2 = xp + 3 * nd[2];
+        const double* p3 = xp + 3 * nd[3];
+        const double a00 = p1[0] - p0[0], a01 = p1[1] - p0[1], a02 = p1[2] - p0[2];
+        const double a10 = p2[0] - p0[0], a11 = p2[1] - p0[1], a12 = p2[2] - p0[2];
+        const double a20 = p3[0] - p0[0], a21 = p3[1] - p0[1], a22 = p3[2] - p0[2];
+        const double det = a00 * (a11 * a22 - a12 * a21) + a01 * (a12 * a20 - a10 * a22) +
+                           a02 * (a10 * a21 - a11 * a20);
+        vv[2 * e] = det * (1.0 / 6.0);
+        const double gm = grey_matter_fast(ybar[e], H_inv, gr[e]);
+        const double g = growth_g(amp, gm);
+        vv[2 * e + 1] = (iso ? g * g * g : g * g) * vref[e];
+        gmv[e] = gm;
+        inv += (!(det > 0.0) && e < nt) ? 1 : 0;
+      }
+    }
+    inverted += inv;
+  }
+}
+
+// Pass 2 (nodes): nodal volume ratios J_n and grown reference volumes Vn0.
+inline void nodal_volumes(const ForcePass& c) {
+  const int *off = c.off, *sl = c.sl;
+  const double* vv = c.vv;
+  double *vn0 = c.vn0, *jn = c.jn;
+  const int nv = c.nv;
+#pragma omp for schedule(static)
+  for (int i = 0; i < nv; ++i) {
+    double s = 0.0, s0 = 0.0;
+    for (int k = off[i]; k < off[i + 1]; ++k) {
+      const int e = sl[k] >> 2;
+      s += vv[2 * e];
+      s0 += vv[2 * e + 1];
+    }
+    vn0[i] = 0.25 * s0;
+    jn[i] = s / s0;
+  }
+}
+
+// Pass 3 (tets): volumetric factor q_e = V0 K (Jv - 1) / 4, and the
+// volumetric energy when wanted.
+inline void volumetric_factors(const ForcePass& c) {
+  const int* tp = c.nodes;
+  const double *jn = c.jn, *vv = c.vv;
+  double *qv = c.q, *ev = c.energy;
+  const double K = c.K;
+  const int nt = c.nt;
+  const bool want_e = c.want_e;
+#pragma omp for schedule(static)
+  for (int e = 0; e < nt; ++e) {
+    const int* nd = tp + 4 * e;
+    const double jv = 0.25 * (jn[nd[0]] + jn[nd[1]] + jn[nd[2]] + jn[nd[3]]);
+    qv[e] = 0.25 * vv[2 * e + 1] * K * (jv - 1.0);
+    if (want_e) ev[e] = 0.5 * vv[2 * e + 1] * K * (jv - 1.0) * (jv - 1.0);
+  }
+}
+
+// Pass 4 (nodes): nodal pressure p_n = sum q_e / Vn0.
+inline void nodal_pressures(const ForcePass& c) {
+  const int *off = c.off, *sl = c.sl;
+  const double *qv = c.q, *vn0 = c.vn0;
+  double* pn = c.pn;
+  const int nv = c.nv;
+#pragma omp for schedule(static)
+  for (int i = 0; i < nv; ++i) {
+    double s = 0.0;
+    for (int k = off[i]; k < off[i + 1]; ++k) s += qv[sl[k] >> 2];
+    pn[i] = s / vn0[i];
+  }
+}
+
+// Lanes of kSub doubles as GCC/Clang vector extensions: the same operators
+// as on double, element-wise, compiled to one register of the target
+// (kSub = 4: ymm, 8: zmm; the scalar build uses kSub = 1, a plain double).
+typedef double vd __attribute__((vector_size(8 * kSub)));
+typedef std::int64_t vi __attribute__((vector_size(8 * kSub)));
+
+inline vd vload(const double* p) {
+  vd v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline vd vsplat(double a) {
+  return vd{} + a;
+}
+
+// inverse_cbrt_v on kSub lanes (the same operations).
+inline vd inverse_cbrt_vec(vd J) {
+  const vi i = std::bit_cast<vi>(J);
+  const vi i3 = __builtin_convertvector(__builtin_convertvector(i, vd) * (1.0 / 3.0), vi);
+  vd y = std::bit_cast<vd>(static_cast<std::int64_t>(0x553ef0ff289dd796LL) - i3);
+  constexpr double third = 1.0 / 3.0;
+  for (int k = 0; k < 4; ++k) y = y * (4.0 - J * y * y * y) * third;
+  return y;
+}
+
+// Corner forces of kSub tets from e0 (within one block; l0 = e0 mod kBlock)
+// by the regular closed form dE/dA = V0 P M^T + pbar cof(A) / 6,
+// M = (G Ahat)^-1, into out[12 e ...]; wdev[l] = V0 W_dev. Returns the bit
+// mask (bit l of the block) of the lanes that fail its cheap regularity
+// bound (their results are to be redone by irregular_tet_forces).
+inline unsigned sub_block_forces(const ForcePass& c, int e0, int l0, const double* rb,
+                                 double* wdev) {
+  const double* xp = c.x;
+  const double* pn = c.pn;
+  const bool iso = c.iso;
+  // Gathers: the tets' corner positions, nodal pressures, gm and V0.
+  vd x[4][3], pbar, gm, V0;
+  for (int j = 0; j < kSub; ++j) {
+    const int e = e0 + j;
+    const int* nd = c.nodes + 4 * e;
+    for (int k = 0; k < 4; ++k)
+      for (int r = 0; r < 3; ++r) x[k][r][j] = xp[3 * nd[k] + r];
+    pbar[j] = 0.25 * (pn[nd[0]] + pn[nd[1]] + pn[nd[2]] + pn[nd[3]]);
+    gm[j] = c.gm[e];
+    V0[j] = c.vv[2 * e + 1];
+  }
+  // a_rc = A(r, c): row r = coordinate, column c = edge.
+  const vd a00 = x[1][0] - x[0][0];
+  const vd a10 = x[1][1] - x[0][1];
+  const vd a20 = x[1][2] - x[0][2];
+  const vd a01 = x[2][0] - x[0][0];
+  const vd a11 = x[2][1] - x[0][1];
+  const vd a21 = x[2][2] - x[0][2];
+  const vd a02 = x[3][0] - x[0][0];
+  const vd a12 = x[3][1] - x[0][1];
+  const vd a22 = x[3][2] - x[0][2];
+  const vd g = 1.0 + c.amp * gm, ig = 1.0 / g, ig2 = ig * ig;
+  const vd mu = c.muw * (1.0 - gm) + c.mug * gm;
+  // T = M M^T, M = (G Ahat)^-1 = Ahat^-1 (I/g + (1 - 1/g) n n^T), Ahat^-1 n = w.
+  const vd kw = iso ? vsplat(0.0) : 1.0 - ig2;
+  const vd w0 = vload(rb + 6 * kBlock + l0);
+  const vd w1 = vload(rb + 7 * kBlock + l0);
+  const vd w2 = vload(rb + 8 * kBlock + l0);
+  const vd t00 = ig2 * vload(rb + 0 * kBlock + l0) + kw * w0 * w0;
+  const vd t01 = ig2 * vload(rb + 1 * kBlock + l0) + kw * w0 * w1;
+  const vd t02 = ig2 * vload(rb + 2 * kBlock + l0) + kw * w0 * w2;
+  const vd t11 = ig2 * vload(rb + 3 * kBlock + l0) + kw * w1 * w1;
+  const vd t12 = ig2 * vload(rb + 4 * kBlock + l0) + kw * w1 * w2;
+  const vd t22 = ig2 * vload(rb + 5 * kBlock + l0) + kw * w2 * w2;
+  // B = A M M^T = F M^T.
+  const vd b00 = a00 * t00 + a01 * t01 + a02 * t02;
+  const vd b01 = a00 * t01 + a01 * t11 + a02 * t12;
+  const vd b02 = a00 * t02 + a01 * t12 + a02 * t22;
+  const vd b10 = a10 * t00 + a11 * t01 + a12 * t02;
+  const vd b11 = a10 * t01 + a11 * t11 + a12 * t12;
+  const vd b12 = a10 * t02 + a11 * t12 + a12 * t22;
+  const vd b20 = a20 * t00 + a21 * t01 + a22 * t02;
+  const vd b21 = a20 * t01 + a21 * t11 + a22 * t12;
+  const vd b22 = a20 * t02 + a21 * t12 + a22 * t22;
+  // cof(A) = d det(A) / dA: columns a1 x a2, a2 x a0, a0 x a1.
+  const vd B00 = a11 * a22 - a21 * a12;
+  const vd B10 = a21 * a02 - a01 * a22;
+  const vd B20 = a01 * a12 - a11 * a02;
+  const vd B01 = a12 * a20 - a22 * a10;
+  const vd B11 = a22 * a00 - a02 * a20;
+  const vd B21 = a02 * a10 - a12 * a00;
+  const vd B02 = a10 * a21 - a20 * a11;
+  const vd B12 = a20 * a01 - a00 * a21;
+  const vd B22 = a00 * a11 - a10 * a01;
+  // J = det A det M, I1 = tr(F F^T) = <A M M^T, A>.
+  const vd detM = (iso ? ig2 * ig : ig2) * vload(rb + 9 * kBlock + l0);
+  const vd J = (a00 * B00 + a10 * B10 + a20 * B20) * detM;
+  const vd I1 = b00 * a00 + b01 * a01 + b02 * a02 + b10 * a10 + b11 * a11 + b12 * a12 + b20 * a20 +
+                b21 * a21 + b22 * a22;
+  const vi regular = (J > 0.0) & (400.0 * J * J >= I1 * I1);
+  unsigned irregular = 0;
+  for (int j = 0; j < kSub; ++j) irregular |= regular[j] ? 0u : (1u << (l0 + j));
+  const vd Js = regular ? J : vsplat(1.0);
+  const vd jm13 = inverse_cbrt_vec(Js);
+  const vd jm23 = jm13 * jm13;
+  // P = s1 F - s2 cof(F), and cof(F) M^T = det(M) cof(A), so
+  // V0 P M^T + pbar cof(A) / 6 = V0 s1 B + (pbar / 6 - V0 s2 det M) cof(A).
+  const vd s1 = mu * jm23, s2 = s1 * I1 / (3.0 * Js);
+  const vd cb = V0 * s1, cc = pbar * (1.0 / 6.0) - V0 * s2 * detM;
+  const vd D00 = cb * b00 + cc * B00;
+  const vd D01 = cb * b01 + cc * B01;
+  const vd D02 = cb * b02 + cc * B02;
+  const vd D10 = cb * b10 + cc * B10;
+  const vd D11 = cb * b11 + cc * B11;
+  const vd D12 = cb * b12 + cc * B12;
+  const vd D20 = cb * b20 + cc * B20;
+  const vd D21 = cb * b21 + cc * B21;
+  const vd D22 = cb * b22 + cc * B22;
+  // Corner forces -dE/dx: node 0 gets the row sums, node c + 1 -D(:, c).
+  // The kSub tets' 12 values are consecutive in out: a transpose.
+  const vd o[12] = {D00 + D01 + D02,
+                    D10 + D11 + D12,
+                    D20 + D21 + D22,
+                    -D00,
+                    -D10,
+                    -D20,
+                    -D01,
+                    -D11,
+                    -D21,
+                    -D02,
+                    -D12,
+                    -D22};
+  double* ob = c.out + 12 * e0;
+  for (int j = 0; j < kSub; ++j)
+    for (int k = 0; k < 12; ++k) ob[12 * j + k] = o[k][j];
+  const vd wd = V0 * (0.5 * mu * (I1 * jm23 - 3.0));
+  std::memcpy(wdev + l0, &wd, sizeof wd);
+  return irregular;
+}
+
+// Corner forces of block b (kBlock tets from b kBlock), kSub at a time.
+inline unsigned block_forces(const ForcePass& c, int b, double* wdev) {
+  const int e0 = b * kBlock;
+  const double* rb = c.refb + kForceRefRows * e0;
+  unsigned irregular = 0;
+  for (int h = 0; h < kBlock; h += kSub) irregular |= sub_block_forces(c, e0 + h, h, rb, wdev);
+  return irregular;
+}
+
+// Pass 5 (tets): corner forces, kBlock tets at a time with the regular
+// closed form; tets that fail its regularity bound are redone one by one.
+// Adds V0 W_dev to the tets' energies when wanted.
+inline void corner_forces(const ForcePass& c) {
+  const int nt = c.nt, nb = c.nb;
+  double* ev = c.energy;
+  const bool want_e = c.want_e;
+#pragma omp for schedule(static)
+  for (int b = 0; b < nb; ++b) {
+    const int e0 = b * kBlock;
+    double wdev[kBlock];  // V0 W_dev
+    const unsigned irregular = block_forces(c, b, wdev);
+    if (irregular)
+      for (int l = 0; l < kBlock; ++l)
+        if ((irregular >> l & 1u) && e0 + l < nt) irregular_tet_forces(c, e0 + l, l, wdev[l]);
+    if (want_e)
+      for (int l = 0; l < kBlock && e0 + l < nt; ++l) ev[e0 + l] += wdev[l];
+  }
+}
+
+// Pass 6 (nodes): each node gathers its corner forces in incidence order.
+inline void gather_forces(const ForcePass& c) {
+  const int *off = c.off, *sl = c.sl;
+  const double* out = c.out;
+  double* fp = c.f;
+  const int nv = c.nv;
+#pragma omp for schedule(static)
+  for (int i = 0; i < nv; ++i) {
+    double fx = 0.0, fy = 0.0, fz = 0.0;
+    for (int k = off[i]; k < off[i + 1]; ++k) {
+      const double* o = out + 3 * sl[k];
+      fx += o[0];
+      fy += o[1];
+      fz += o[2];
+    }
+    fp[3 * i] = fx;
+    fp[3 * i + 1] = fy;
+    fp[3 * i + 2] = fz;
+  }
+}
+
+}  // namespace
+
+long FOLDKIT_FP_ENTRY(const ForcePass& c, bool parallel) {
+  long inverted = 0;
+  // One parallel region; the implicit barrier after each pass's loop orders
+  // the passes.
+#pragma omp parallel if (parallel)
+  {
+    tet_volumes(c, inverted);
+    nodal_volumes(c);
+    volumetric_factors(c);
+    nodal_pressures(c);
+    corner_forces(c);
+    gather_forces(c);
+  }
+  return inverted;
+}
+
+}  // namespace foldkit
