@@ -28,6 +28,13 @@ namespace {
 constexpr int kBlock = kForceBlock;
 constexpr int kSub = FOLDKIT_FP_SUB;
 static_assert(kBlock % kSub == 0);
+// Loop iterations (tets or nodes) per chunk handed to a thread. Dynamic
+// chunks, not static halves: on a shared machine a thread that loses its
+// core for a time slice would otherwise hold the other at every one of the
+// six barriers; with chunks the running thread takes over the rest. Each
+// iteration writes only its own slots, so the bytes do not depend on who
+// ran which chunk.
+constexpr int kChunk = 256;
 
 // g = 1 + alpha(t) gm (tangential_growth of growth_model.hpp, here with
 // internal linkage).
@@ -94,7 +101,7 @@ inline void tet_volumes(const ForcePass& c, long& inverted) {
   const double H_inv = c.H_inv, amp = c.amp;
   const int nt = c.nt, nb = c.nb;
   const bool iso = c.iso;
-#pragma omp for schedule(static) reduction(+ : inverted)
+#pragma omp for schedule(dynamic, kChunk / kBlock) reduction(+ : inverted)
   for (int b = 0; b < nb; ++b) {
     const int e0 = b * kBlock;
     long inv = 0;
@@ -130,7 +137,7 @@ inline void nodal_volumes(const ForcePass& c) {
   const double* vv = c.vv;
   double *vn0 = c.vn0, *jn = c.jn;
   const int nv = c.nv;
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
   for (int i = 0; i < nv; ++i) {
     double s = 0.0, s0 = 0.0;
     for (int k = off[i]; k < off[i + 1]; ++k) {
@@ -152,7 +159,7 @@ inline void volumetric_factors(const ForcePass& c) {
   const double K = c.K;
   const int nt = c.nt;
   const bool want_e = c.want_e;
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
   for (int e = 0; e < nt; ++e) {
     const int* nd = tp + 4 * e;
     const double jv = 0.25 * (jn[nd[0]] + jn[nd[1]] + jn[nd[2]] + jn[nd[3]]);
@@ -167,7 +174,7 @@ inline void nodal_pressures(const ForcePass& c) {
   const double *qv = c.q, *vn0 = c.vn0;
   double* pn = c.pn;
   const int nv = c.nv;
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
   for (int i = 0; i < nv; ++i) {
     double s = 0.0;
     for (int k = off[i]; k < off[i + 1]; ++k) s += qv[sl[k] >> 2];
@@ -326,7 +333,7 @@ inline void corner_forces(const ForcePass& c) {
   const int nt = c.nt, nb = c.nb;
   double* ev = c.energy;
   const bool want_e = c.want_e;
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk / kBlock)
   for (int b = 0; b < nb; ++b) {
     const int e0 = b * kBlock;
     double wdev[kBlock];  // V0 W_dev
@@ -345,7 +352,7 @@ inline void gather_forces(const ForcePass& c) {
   const double* out = c.out;
   double* fp = c.f;
   const int nv = c.nv;
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
   for (int i = 0; i < nv; ++i) {
     double fx = 0.0, fy = 0.0, fz = 0.0;
     for (int k = off[i]; k < off[i + 1]; ++k) {

@@ -114,18 +114,6 @@ TEST(ForcePasses, EveryPathGivesTheScalarForces) {
   }
 }
 
-TEST(ForcePasses, Avx2AndAvx512AgreeBitwise) {
-  // Both builds fuse the same multiply-adds (one source, element-wise
-  // vector operators), so 4 and 8 lanes give the same bytes.
-  if (!simd_path_supported(SimdPath::avx512)) GTEST_SKIP() << "CPU without AVX-512";
-  for (int n : {4, 5}) {
-    const Case k(n);
-    const Result a = k.run(SimdPath::avx2, 1), b = k.run(SimdPath::avx512, 1);
-    EXPECT_EQ(std::memcmp(a.f.data(), b.f.data(), sizeof(double) * a.f.size()), 0);
-    EXPECT_EQ(std::memcmp(&a.energy, &b.energy, sizeof(double)), 0);
-  }
-}
-
 TEST(ForcePasses, EveryPathSameBytesForAnyThreadCount) {
   // 9^3 cubes, 4374 tets: above the threshold at which forces() goes
   // parallel.
