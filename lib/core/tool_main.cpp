@@ -96,6 +96,13 @@ void warn(const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace foldkit;
+  // Threads that wait for a barrier sleep instead of spinning, unless the
+  // user chose (docs/design.md section 8.1): on a shared machine libgomp's
+  // default spinning made 2 threads 5-10 times slower than 1. libgomp reads
+  // the variable before main(), hence the one re-execution (only when unset;
+  // if exec fails the tool runs on with the default).
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr && setenv("OMP_WAIT_POLICY", "passive", 1) == 0)
+    execv("/proc/self/exe", argv);
   const cli::ToolSpec s = cli::spec();
   cli::g_name = s.name;
   CLI::App app{s.summary + (s.description.empty() ? "" : "\n\n" + s.description), s.name};

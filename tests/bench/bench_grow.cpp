@@ -2,7 +2,8 @@
 // of a whole step (forces + contact + midplane + integration), on the default
 // brain at two resolutions and on the public meshes sphere5.mesh and
 // brain_simp_red.mesh ($FOLDKIT_SHARED/data, skipped when absent), with 1 and 2
-// threads. The counter ns_per_tet_step is wall time per (step x tet).
+// threads. The counter ns_per_tet_step is wall time per (step x tet); every
+// label names the SIMD path of the force passes (FOLDKIT_SIMD) and the CPU.
 //
 // Mesh ids: 0 default brain (mesh-prep defaults: surface 0.05, interior
 // 0.15), 1 default brain fine (0.03 / 0.1), 2 sphere5.mesh, 3 brain_simp_red.mesh.
@@ -11,12 +12,15 @@
 
 #include <sys/stat.h>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <string>
 
 #include "core/error.hpp"
+#include "core/simd_path.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/node_order.hpp"
 #include "meshing/default_brain.hpp"
@@ -99,9 +103,33 @@ double ns_per_tet_step(std::chrono::steady_clock::time_point t0, const benchmark
   return 1e9 * secs / (static_cast<double>(st.iterations()) * static_cast<double>(tets));
 }
 
+// The CPU model and its vector extensions, printed with every figure.
+std::string cpu_text() {
+  static const std::string text = [] {
+    std::string model = "unknown CPU";
+    if (FILE* f = std::fopen("/proc/cpuinfo", "r")) {
+      char line[512];
+      while (std::fgets(line, sizeof line, f))
+        if (std::strncmp(line, "model name", 10) == 0) {
+          const char* c = std::strchr(line, ':');
+          model = c ? std::string(c + 2) : std::string(line);
+          if (!model.empty() && model.back() == '\n') model.pop_back();
+          break;
+        }
+      std::fclose(f);
+    }
+    std::string v;
+    for (SimdPath p : {SimdPath::avx2, SimdPath::avx512})
+      if (simd_path_supported(p)) v += std::string(" ") + simd_path_name(p);
+    return model + " (" + (v.empty() ? std::string(" no avx2") : v).substr(1) + ")";
+  }();
+  return text;
+}
+
 void label(benchmark::State& st, const State& s, int id, int threads) {
   st.SetLabel(std::string(kNames[id]) + " " + std::to_string(s.tets.rows()) + " tets, " +
-              std::to_string(threads) + " thread(s)" + (s.params.contact ? "" : ", no contact"));
+              std::to_string(threads) + " thread(s)" + (s.params.contact ? "" : ", no contact") +
+              ", simd " + simd_path_name(simd_path()) + ", " + cpu_text());
 }
 
 void BM_ForceKernel(benchmark::State& st) {
