@@ -15,7 +15,8 @@
 set -u
 out=${1:-.}
 rounds=${ROUNDS:-3}
-echo "cpu:$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2); vector: $(grep -o -w -E 'avx2|avx512f' /proc/cpuinfo | sort -u | tr '\n' ' ')simd path: ${FOLDKIT_SIMD:-auto}; load: $(cut -d' ' -f1-3 /proc/loadavg)"
+cpu="cpu:$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2); vector: $(grep -o -w -E 'avx2|avx512f' /proc/cpuinfo | sort -u | tr '\n' ' ')simd path: ${FOLDKIT_SIMD:-auto}; load: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "$cpu"
 if [ -z "${FOLDKIT_TALLINEN_BIN:-}" ] || [ ! -x "${FOLDKIT_TALLINEN_BIN:-}" ]; then
   echo "bench_tallinen: skipped (set FOLDKIT_TALLINEN_BIN to a built public Tallinen-derived binary)"
   exit 0
@@ -37,7 +38,8 @@ mkdir -p res
 "$bin/grow" -q --threads 1 --to-ga 23 --log-every 1 --log log.csv -o s23.vtu brain.vtu || exit 1
 steps=$(tail -1 log.csv | cut -d, -f1)
 steps=$((steps + 1))
-echo "mesh: $(sed -n "$((nn + 2))p" brain.mesh) tets, $nn nodes; $steps steps (grow GA 22 -> 23)"
+echo "$cpu" > "$out/bench_tallinen.txt"
+echo "mesh: $(sed -n "$((nn + 2))p" brain.mesh) tets, $nn nodes; $steps steps (grow GA 22 -> 23)" | tee -a "$out/bench_tallinen.txt"
 wall() { local t0 t1; t0=$(date +%s.%N); "$@" > /dev/null 2>&1 || echo "FAILED: $*" >&2; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 for t in 1 2; do
@@ -49,4 +51,4 @@ for t in 1 2; do
   done
   g=$(median < g$t) p=$(median < p$t)
   echo "threads $t: grow $g s, public $p s (medians of $rounds; runs grow $(tr '\n' ' ' < g$t)public $(tr '\n' ' ' < p$t)); public / grow = $(echo "scale=2; $p / $g" | bc)"
-done | tee "$out/bench_tallinen.txt"
+done | tee -a "$out/bench_tallinen.txt"
