@@ -108,6 +108,13 @@ void warn(const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace foldkit;
+  // Threads that wait for a barrier sleep instead of spinning, unless the
+  // user chose (docs/design.md section 8.1): on a shared machine libgomp's
+  // default spinning made 2 threads 5-10 times slower than 1. libgomp reads
+  // the variable before main(), hence the one re-execution (only when unset;
+  // if exec fails the tool runs on with the default).
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr && setenv("OMP_WAIT_POLICY", "passive", 1) == 0)
+    execv("/proc/self/exe", argv);
   // A write beyond the file-size limit (ulimit -f) then fails with EFBIG,
   // which the writers report as an error naming the file, instead of
   // SIGXFSZ killing the tool with a core dump and no message.
