@@ -32,8 +32,8 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   // so a process killed with SIGKILL (which runs no destructor) leaves
   // nothing behind in the folder. File systems without O_TMPFILE, or no
   // /proc to reopen it through, fall back to the named temporary.
-  std::string dir = path.substr(0, path.find_last_of('/') + 1);
-  if (dir.empty()) dir = ".";
+  const std::size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? std::string(".") : path.substr(0, slash + 1);
   anon_fd_ = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
   if (anon_fd_ >= 0) {
     file_ = std::make_unique<std::ofstream>(proc_path(anon_fd_), std::ios::binary);

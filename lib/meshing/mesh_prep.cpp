@@ -25,8 +25,15 @@ std::string fmt(const char* f, double v) {
 // (docs/design.md section 6.3). Real inputs are in mm or m: far inside.
 void check_input_extent(const Points& V, const std::string& path) {
   if (V.rows() == 0) return;
-  const double big = V.cwiseAbs().maxCoeff();
-  const double extent = (V.colwise().maxCoeff() - V.colwise().minCoeff()).maxCoeff();
+  double big = 0, lo[3], hi[3];
+  for (int c = 0; c < 3; ++c) lo[c] = hi[c] = V(0, c);
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      big = std::max(big, std::fabs(V(i, c)));
+      lo[c] = std::min(lo[c], V(i, c));
+      hi[c] = std::max(hi[c], V(i, c));
+    }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
   if (!(big < 1e30) || !(extent > 1e-30))
     throw Error(path + ": coordinates reach " + fmt("%.3g", big) + " with an extent of " +
                 fmt("%.3g", extent) +
