@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "mesh/boundary.hpp"
+#include "mesh/edge_topology.hpp"
 #include "mesh/point_triangle_distance.hpp"
 #include "mesh/spatial_hash.hpp"
 
@@ -23,6 +24,12 @@ Eigen::Vector3d row3(const Points& x, int i) {
 struct PairForce {
   Eigen::Vector3d f;  // force on the node; the triangle gets -f split by u, v, w
   double u, v, w;
+  bool active;
+};
+
+struct EdgePairForce {
+  Eigen::Vector3d f;  // force on the first edge, split (1 - s, s); the second gets -f by (1 - t, t)
+  double s, t;
   bool active;
 };
 
@@ -59,6 +66,7 @@ Contact::Contact(const Tris& surface_faces, Eigen::Index num_points, double a, d
                     std::to_string(faces_(t, k)) + ", expected 0.." +
                     std::to_string(num_points - 1));
   surface_nodes_ = face_vertices(faces_);
+  edges_ = edge_topology(faces_).edges;
   side_.assign(surface_nodes_.size(), 0);
   if (hemispheres == 2) {
     if (midplane_axis < 0 || midplane_axis > 2)
@@ -157,7 +165,66 @@ void Contact::rebuild(const Points& anchor) {
       if (cp.distance < hc_) rest_gap_[k] = cp.distance;
     }
   }
+  rebuild_edge_pairs(anchor);
   anchor_ = anchor;
+}
+
+void Contact::rebuild_edge_pairs(const Points& anchor) {
+  // Same skin argument as the node-triangle lists: every point of an edge is
+  // a convex combination of its two vertices, so while no surface node has
+  // moved more than 0.5 (hs - hc) a pair's distance has changed by at most
+  // hs - hc, and every edge pair now closer than hc is in the list.
+  const Eigen::Index ne = edges_.rows();
+  Points lo(ne, 3), hi(ne, 3);
+  double extent_sum = 0.0;
+  for (Eigen::Index e = 0; e < ne; ++e) {
+    const auto p0 = anchor.row(edges_(e, 0)), p1 = anchor.row(edges_(e, 1));
+    lo.row(e) = p0.cwiseMin(p1);
+    hi.row(e) = p0.cwiseMax(p1);
+    extent_sum += (hi.row(e) - lo.row(e)).maxCoeff();
+  }
+  const double cell = std::max(3.0 * hs_, ne > 0 ? extent_sum / static_cast<double>(ne) : 0.0);
+  const SpatialHash grid(lo, hi, cell);
+  std::vector<std::vector<int>> lists(static_cast<std::size_t>(ne));
+  const double hs = hs_;
+  const bool has_reference = reference_.rows() == num_points_;
+  const std::ptrdiff_t nep = static_cast<std::ptrdiff_t>(ne);
+#pragma omp parallel for schedule(dynamic, 64) if (nep > kMinParallel)
+  for (std::ptrdiff_t i = 0; i < nep; ++i) {
+    const int a0 = edges_(i, 0), a1 = edges_(i, 1);
+    std::vector<int>& out = lists[static_cast<std::size_t>(i)];
+    grid.query(lo.row(i).array() - hs, hi.row(i).array() + hs, [&](int e) {
+      if (e <= i) return;  // each unordered pair once, listed under its first edge
+      const int b0 = edges_(e, 0), b1 = edges_(e, 1);
+      if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return;  // adjacent edges
+      if (((lo.row(i) - hi.row(e)).array() > hs).any() ||
+          ((lo.row(e) - hi.row(i)).array() > hs).any())
+        return;
+      const SegmentClosest c = segment_segment_distance(row3(anchor, a0), row3(anchor, a1),
+                                                        row3(anchor, b0), row3(anchor, b1));
+      if (!(c.distance < hs)) return;
+      // Edges closer than the edge gap in the reference are a fine patch of
+      // one sheet, not two surfaces meeting: left to the node-triangle pairs
+      // (docs/design.md section 4.7).
+      if (has_reference && segment_segment_distance(row3(reference_, a0), row3(reference_, a1),
+                                                    row3(reference_, b0), row3(reference_, b1))
+                                   .distance < edge_gap())
+        return;
+      out.push_back(e);
+    });
+    std::sort(out.begin(), out.end());
+  }
+  std::size_t total = 0;
+  for (const auto& l : lists) total += l.size();
+  edge_first_.clear();
+  edge_second_.clear();
+  edge_first_.reserve(total);
+  edge_second_.reserve(total);
+  for (std::size_t i = 0; i < lists.size(); ++i)
+    for (int e : lists[i]) {
+      edge_first_.push_back(static_cast<int>(i));
+      edge_second_.push_back(e);
+    }
 }
 
 void Contact::add_forces(const Points& x, Points& f) const {
@@ -195,6 +262,28 @@ Contact::PairLaw Contact::pair_law(const Eigen::Vector3d& p, const Eigen::Vector
   }
   r.depth = rest_gap - r.cp.distance;
   r.active = true;
+  return r;
+}
+
+Contact::EdgeLaw Contact::edge_law(const Points& x, int first, int second) const {
+  EdgeLaw r{};
+  r.sc = segment_segment_distance(row3(x, edges_(first, 0)), row3(x, edges_(first, 1)),
+                                  row3(x, edges_(second, 0)), row3(x, edges_(second, 1)));
+  if (!(r.sc.distance < edge_gap())) return r;
+  // Edges through each other (measure zero): no direction, no force; the
+  // neighbouring pairs see the crossing first.
+  if (!(r.sc.distance > 1e-6 * hc_)) return r;
+  r.dir = (r.sc.p1 - r.sc.p2) / r.sc.distance;
+  r.depth = edge_gap() - r.sc.distance;
+  // Near-parallel edges: their closest points jump along the edges, and the
+  // node-triangle pairs hold such surfaces apart; fade the pair out below
+  // sin^2 = kEdgeParallelSin2 so the force stays continuous.
+  const Eigen::Vector3d d1 = row3(x, edges_(first, 1)) - row3(x, edges_(first, 0)),
+                        d2 = row3(x, edges_(second, 1)) - row3(x, edges_(second, 0));
+  const double l2 = d1.squaredNorm() * d2.squaredNorm();
+  const double sin2 = l2 > 0.0 ? d1.cross(d2).squaredNorm() / l2 : 0.0;
+  r.depth *= std::min(1.0, sin2 / kEdgeParallelSin2);
+  r.active = r.depth > 0.0;
   return r;
 }
 
@@ -240,6 +329,41 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
     f.row(faces_(t, 2)) -= r.w * r.f.transpose();
   }
 
+  // Edge-edge pairs: the same law between the closest points of two edges,
+  // the force split linearly over their end nodes (docs/design.md section 4.7).
+  const std::ptrdiff_t ne = static_cast<std::ptrdiff_t>(edge_first_.size());
+  std::vector<EdgePairForce> ef(edge_first_.size());
+#pragma omp parallel for schedule(static) if (ne > kMinParallel)
+  for (std::ptrdiff_t q = 0; q < ne; ++q) {
+    const std::size_t k = static_cast<std::size_t>(q);
+    EdgePairForce& r = ef[k];
+    r.active = false;
+    const int i = edge_first_[k], e = edge_second_[k];
+    const EdgeLaw law = edge_law(x, i, e);
+    if (!law.active) continue;
+    double stiffness = scale;
+    if (mass) {
+      const double s = law.sc.s, t = law.sc.t;
+      const double inv_m = (1 - s) * (1 - s) / mass[edges_(i, 0)] + s * s / mass[edges_(i, 1)] +
+                           (1 - t) * (1 - t) / mass[edges_(e, 0)] + t * t / mass[edges_(e, 1)];
+      stiffness = scale * std::min(1.0, 1.0 / (inv_m * reference_mass));
+    }
+    r.f = stiffness * law.depth * law.dir;
+    r.s = law.sc.s;
+    r.t = law.sc.t;
+    r.active = true;
+  }
+  for (std::ptrdiff_t q = 0; q < ne; ++q) {
+    const EdgePairForce& r = ef[static_cast<std::size_t>(q)];
+    if (!r.active) continue;
+    const int i = edge_first_[static_cast<std::size_t>(q)],
+              e = edge_second_[static_cast<std::size_t>(q)];
+    f.row(edges_(i, 0)) += (1 - r.s) * r.f.transpose();
+    f.row(edges_(i, 1)) += r.s * r.f.transpose();
+    f.row(edges_(e, 0)) -= (1 - r.t) * r.f.transpose();
+    f.row(edges_(e, 1)) -= r.t * r.f.transpose();
+  }
+
   if (hemispheres_ != 2) return;
   const double k_mid = a_ * a_ * bulk_ / hc_;
   const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(surface_nodes_.size());
@@ -275,6 +399,14 @@ std::size_t Contact::loaded_pairs(const Points& x) const {
             .active)
       ++n;
   }
+  return n;
+}
+
+std::size_t Contact::loaded_edge_pairs(const Points& x) const {
+  check_rows(x, "positions");
+  std::size_t n = 0;
+  for (std::size_t q = 0; q < edge_first_.size(); ++q)
+    if (edge_law(x, edge_first_[q], edge_second_[q]).active) ++n;
   return n;
 }
 

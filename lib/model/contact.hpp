@@ -21,6 +21,14 @@
 // on real brain meshes, whose surface is finer than a in places) would
 // otherwise oscillate at omega dt = 8 and explode within a few steps.
 //
+// Edge-edge pairs: two surface edges sharing no vertex, closer than
+// kEdgeGapFraction hc = 0.5 hc, get the same law between their closest points
+// (force kc a^2 (0.5 hc - d) / hc, split linearly over the end nodes, faded
+// out for near-parallel edges), because node-triangle pairs alone let two
+// surfaces whose triangles are many hc wide pass edge through edge with every
+// node more than hc from the other triangle (brain_simp_red at 40 GW). Edge
+// pairs closer than 0.5 hc in X (fine patches of one sheet) are not listed.
+//
 // Proximity lists (Verlet skin): rebuild(anchor) lists every node-triangle
 // pair closer than hs = 0.6 a at the anchor. While no surface node has moved
 // more than delta = 0.5 (hs - hc) from the anchor, no point of any triangle
@@ -56,8 +64,10 @@
 #include <cstddef>
 #include <vector>
 
+#include "mesh/edge_topology.hpp"
 #include "mesh/mesh.hpp"
 #include "mesh/point_triangle_distance.hpp"
+#include "mesh/segment_segment_distance.hpp"
 
 namespace foldkit {
 
@@ -66,6 +76,11 @@ namespace foldkit {
 // scaled by m / m_ref, so its one-step response k dt^2 / m never exceeds the
 // reference pair's, 0.125 (kc / 10 K) dt_scale^2 / 0.5 = 0.25 at the defaults.
 constexpr double kContactReferenceVolume = 0.5;
+// Edge-edge pairs (docs/design.md section 4.7): contact distance, in units of
+// hc, and the sin^2 of the angle between the edges below which the pair
+// fades out linearly (near-parallel edges are held by node-triangle pairs).
+constexpr double kEdgeGapFraction = 0.5;
+constexpr double kEdgeParallelSin2 = 0.1;
 
 class Contact {
  public:
@@ -116,6 +131,18 @@ class Contact {
   // triangle; triangle ids are rows of surface_faces.
   const std::vector<int>& pair_nodes() const { return pair_node_; }
   const std::vector<int>& pair_triangles() const { return pair_tri_; }
+
+  // Edge-edge pairs (docs/design.md section 4.7): surface edges #E x 2
+  // (vertex ids, smaller first, rows sorted); pair q is (edge_pair_first()[q],
+  // edge_pair_second()[q]), rows of surface_edges(), first < second, sorted,
+  // the two edges sharing no vertex, closer than hs at the anchor and not
+  // closer than edge_gap() in the reference positions (a fine patch).
+  const Edges& surface_edges() const { return edges_; }
+  std::size_t edge_pairs() const { return edge_first_.size(); }
+  const std::vector<int>& edge_pair_first() const { return edge_first_; }
+  const std::vector<int>& edge_pair_second() const { return edge_second_; }
+  // Edge pairs currently closer than their rest gap (exerting a force).
+  std::size_t loaded_edge_pairs(const Points& x) const;
   // Sorted distinct vertices of the surface faces.
   const std::vector<int>& surface_nodes() const { return surface_nodes_; }
   // Surface nodes currently held by the midplane constraint.
@@ -125,6 +152,8 @@ class Contact {
   double hc() const { return hc_; }
   double kc() const { return kc_; }
   double rebuild_distance() const { return 0.5 * (hs_ - hc_); }
+  // Contact distance of the edge-edge pairs, kEdgeGapFraction hc.
+  double edge_gap() const { return kEdgeGapFraction * hc_; }
 
  private:
   struct PairLaw {
@@ -135,6 +164,14 @@ class Contact {
   };
   PairLaw pair_law(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    const Eigen::Vector3d& c, double rest_gap) const;
+  struct EdgeLaw {
+    SegmentClosest sc;
+    Eigen::Vector3d dir;  // unit direction of the force on the first edge
+    double depth;
+    bool active;
+  };
+  EdgeLaw edge_law(const Points& x, int first, int second) const;
+  void rebuild_edge_pairs(const Points& anchor);
   void add_forces(const Points& x, Points& f, const double* mass, double reference_mass) const;
   void check_rows(const Points& m, const char* what) const;
 
@@ -150,6 +187,8 @@ class Contact {
   Points anchor_;
   std::vector<int> pair_node_, pair_tri_;
   std::vector<double> rest_gap_;
+  Edges edges_;
+  std::vector<int> edge_first_, edge_second_;
 };
 
 }  // namespace foldkit

@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "mesh/point_triangle_distance.hpp"
+#include "mesh/segment_segment_distance.hpp"
 #include "mesh/spatial_hash.hpp"
 #include "model/contact.hpp"
 
@@ -755,4 +756,193 @@ TEST(Contact, RestDataAndMassScaledForcesAreSameBytesForAnyThreadCountAndRestart
   Contact restarted(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, s.x);
   restarted.rebuild(first.anchor());
   EXPECT_EQ(first.rest_gaps(), restarted.rest_gaps());
+}
+
+// ---------------------------------------------------------------------------
+// Segment-segment distance and edge-edge pairs (docs/design.md section 4.7)
+
+TEST(SegmentSegmentDistance, AnalyticCases) {
+  struct Case {
+    Vector3d a, b, c, d;
+    double s, t, distance;
+  };
+  const Case cases[] = {
+      // Perpendicular, crossing above each other's interiors at height 0.3.
+      {{-1, 0, 0.3}, {3, 0, 0.3}, {0, -2, 0}, {0, 2, 0}, 0.25, 0.5, 0.3},
+      // Perpendicular, the first ends before the second's line: endpoint a.
+      {{1, 0, 0}, {3, 0, 0}, {0, -2, 0}, {0, 2, 0}, 0.0, 0.5, 1.0},
+      // Skew, the second clamped at its end d.
+      {{-1, 0, 1}, {1, 0, 1}, {0, 3, 0}, {0, 1, 0}, 0.5, 1.0, std::sqrt(2.0)},
+      // Parallel and overlapping: s = 0 (first start), t its projection.
+      {{0, 0, 0}, {2, 0, 0}, {-1, 0.5, 0}, {3, 0.5, 0}, 0.0, 0.25, 0.5},
+      // Parallel, disjoint along the line: end b against start c.
+      {{0, 0, 0}, {1, 0, 0}, {3, 0, 0}, {4, 0, 0}, 1.0, 0.0, 2.0},
+      // Point against segment, both ways.
+      {{0.5, 1, 0}, {0.5, 1, 0}, {0, 0, 0}, {2, 0, 0}, 0.0, 0.25, 1.0},
+      {{0, 0, 0}, {2, 0, 0}, {1.5, -2, 0}, {1.5, -2, 0}, 0.75, 0.0, 2.0},
+  };
+  for (const Case& k : cases) {
+    const SegmentClosest r = segment_segment_distance(k.a, k.b, k.c, k.d);
+    EXPECT_NEAR(r.s, k.s, 1e-14) << k.a.transpose() << " " << k.c.transpose();
+    EXPECT_NEAR(r.t, k.t, 1e-14);
+    EXPECT_NEAR(r.distance, k.distance, 1e-14);
+    EXPECT_NEAR((r.p1 - (k.a + k.s * (k.b - k.a))).norm(), 0.0, 1e-14);
+    EXPECT_NEAR((r.p2 - (k.c + k.t * (k.d - k.c))).norm(), 0.0, 1e-14);
+  }
+}
+
+TEST(SegmentSegmentDistance, MatchesBruteForceSampling) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vector3d a(g(rng), g(rng), g(rng)), b(g(rng), g(rng), g(rng)), c(g(rng), g(rng), g(rng)),
+        d(g(rng), g(rng), g(rng));
+    const SegmentClosest r = segment_segment_distance(a, b, c, d);
+    double best = 1e9;
+    const int n = 400;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j <= n; ++j) {
+        const double s = double(i) / n, t = double(j) / n;
+        best = std::min(best, ((a + s * (b - a)) - (c + t * (d - c))).norm());
+      }
+    EXPECT_LE(r.distance, best + 1e-12) << trial;
+    EXPECT_GT(r.distance, best - 2e-2) << trial;  // grid step 1/400 of segments ~2 long
+  }
+}
+
+namespace {
+// Two large triangles whose edges cross like two ridges, far from each
+// other's vertices: triangle 0-1-2 is vertical in the plane y = 0 with its
+// lower edge 0-1 along x at height z; triangle 3-4-5 is vertical in x = 0
+// with its upper edge 3-4 along y at height 0. Every vertex is at least L
+// from the other triangle, so no node-triangle pair ever sees the edges
+// meet. Outward normals: 0-1-2 faces -y, 3-4-5 faces +x (their sides do not
+// matter to the edge pair).
+Points crossing_ridges(double L, double z) {
+  Points x(6, 3);
+  x << -L, 0, z, 3 * L, 0, z, 0, 0, z + L, 0, -L, 0, 0, 3 * L, 0, 0, 0, -L;
+  return x;
+}
+}  // namespace
+
+TEST(Contact, EdgePairForceLawOnCrossingRidges) {
+  // Edges 0-1 and 3-4 cross at (0, 0) a distance d apart: closest points at
+  // s = 0.25 and t = 0.25; force kc a^2 (0.5 hc - d)/hc along +z on edge
+  // 0-1 (the edge pairs' contact distance is 0.5 hc), split 0.75 / 0.25, and
+  // the opposite on edge 3-4.
+  const double a = 0.1, K = 5.0, L = 2 * a, hc = 0.2 * a, d = 0.3 * hc;
+  const Points x = crossing_ridges(L, d);
+  Contact c(two_triangles(), 6, a, K, 1, 0, 0.0, Points());
+  c.rebuild(x);
+  EXPECT_EQ(c.active_pairs(x), 0u);  // no node-triangle pair is close
+  ASSERT_EQ(c.surface_edges().rows(), 6);
+  EXPECT_EQ(c.loaded_edge_pairs(x), 1u);
+  Points F = Points::Zero(6, 3);
+  c.add_forces(x, F);
+  const double mag = 10 * K * a * a * (0.5 * hc - d) / hc;
+  EXPECT_NEAR(F(0, 2), 0.75 * mag, 1e-13 * mag);
+  EXPECT_NEAR(F(1, 2), 0.25 * mag, 1e-13 * mag);
+  EXPECT_NEAR(F(3, 2), -0.75 * mag, 1e-13 * mag);
+  EXPECT_NEAR(F(4, 2), -0.25 * mag, 1e-13 * mag);
+  EXPECT_NEAR(F.col(0).norm() + F.col(1).norm(), 0.0, 1e-13 * mag);
+  EXPECT_NEAR(F(2, 2), 0.0, 1e-15);
+  EXPECT_NEAR(F(5, 2), 0.0, 1e-15);
+  // Mass-scaled: reduced mass 1 / sum(weight^2 / m) = m / (2 (0.75^2 + 0.25^2))
+  // = 0.8 m with every node of mass m = 0.25 m_ref: stiffness times 0.2.
+  const double m_ref = 0.5 * 0.01 * a * a * a;
+  const std::vector<double> mass(6, 0.25 * m_ref);
+  Points Fm = Points::Zero(6, 3);
+  c.add_forces(x, Fm, mass, m_ref);
+  EXPECT_NEAR(Fm(0, 2), 0.2 * 0.75 * mag, 1e-13 * mag);
+  // Beyond 0.5 hc: nothing.
+  const Points far = crossing_ridges(L, 0.51 * hc);
+  Points F0 = Points::Zero(6, 3);
+  c.add_forces(far, F0);
+  EXPECT_TRUE(all_zero(F0));
+  // Closer than 0.5 hc at rest (a fine patch of one sheet): no edge pair,
+  // however close the edges come.
+  const Points X = crossing_ridges(L, 0.25 * hc);
+  Contact r(two_triangles(), 6, a, K, 1, 0, 0.0, X);
+  r.rebuild(X);
+  EXPECT_EQ(r.edge_pairs(), 0u);
+  Points Fr = Points::Zero(6, 3);
+  r.add_forces(crossing_ridges(L, 0.1 * hc), Fr);
+  EXPECT_TRUE(all_zero(Fr));
+  // Farther than 0.5 hc at rest: listed and loaded as without a reference.
+  const Points X2 = crossing_ridges(L, 0.6 * hc);
+  Contact r2(two_triangles(), 6, a, K, 1, 0, 0.0, X2);
+  r2.rebuild(x);
+  EXPECT_EQ(r2.loaded_edge_pairs(x), 1u);
+  // Near-parallel edges fade out: edge 3-4 turned 10 degrees away from
+  // edge 0-1 (sin^2 = 0.0302), the force is 0.302 of the crossing one.
+  Points xp = crossing_ridges(L, d);
+  const double th = 10.0 * M_PI / 180.0;
+  xp.row(3) << -L * std::cos(th), -L * std::sin(th), 0;
+  xp.row(4) << 3 * L * std::cos(th), 3 * L * std::sin(th), 0;
+  xp.row(5) << 0, 0, -L;
+  Contact p(two_triangles(), 6, a, K, 1, 0, 0.0, Points());
+  p.rebuild(xp);
+  Points Fp = Points::Zero(6, 3);
+  p.add_forces(xp, Fp);
+  const double sin2 = std::sin(th) * std::sin(th);
+  EXPECT_NEAR(Fp(0, 2) + Fp(1, 2), sin2 / kEdgeParallelSin2 * mag, 1e-12 * mag);
+}
+
+TEST(Contact, EdgePairsSkipAdjacentEdgesAndMatchBruteForce) {
+  TwoSheets s = two_sheets(12, 3);
+  Contact c(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, Points());
+  c.rebuild(s.x);
+  const Edges& E = c.surface_edges();
+  std::set<std::pair<int, int>> want;
+  for (int i = 0; i < E.rows(); ++i)
+    for (int e = i + 1; e < E.rows(); ++e) {
+      if (E(i, 0) == E(e, 0) || E(i, 0) == E(e, 1) || E(i, 1) == E(e, 0) || E(i, 1) == E(e, 1))
+        continue;
+      if (segment_segment_distance(row3(s.x, E(i, 0)), row3(s.x, E(i, 1)), row3(s.x, E(e, 0)),
+                                   row3(s.x, E(e, 1)))
+              .distance < c.hs())
+        want.insert({i, e});
+    }
+  std::set<std::pair<int, int>> got;
+  for (std::size_t q = 0; q < c.edge_pairs(); ++q)
+    got.insert({c.edge_pair_first()[q], c.edge_pair_second()[q]});
+  ASSERT_GT(want.size(), 500u);
+  EXPECT_EQ(got, want);
+  EXPECT_EQ(got.size(), c.edge_pairs());  // no duplicates
+  // Listed in order.
+  for (std::size_t q = 1; q < c.edge_pairs(); ++q)
+    EXPECT_LT(std::make_pair(c.edge_pair_first()[q - 1], c.edge_pair_second()[q - 1]),
+              std::make_pair(c.edge_pair_first()[q], c.edge_pair_second()[q]));
+}
+
+TEST(Contact, CrossingRidgesPushedTogetherStopAtTheEdgePair) {
+  // The brain_simp_red failure in miniature (docs/design.md section 4.7):
+  // two surfaces whose triangles are many hc wide meet edge on edge, so no
+  // node comes within hc of a triangle. Ridge 0-1-2 is pushed down onto the
+  // fixed ridge 3-4-5 by a constant load, as a rigid body along z (damped as
+  // in the model). Node-triangle contact alone lets it pass through; the
+  // edge pair stops it at the static penetration load / k short of hc.
+  const double a = 0.02, K = 5.0, rho = 0.01, hc = 0.2 * a, L = 3 * a;
+  const double m = rho * a * a * a, dt = 0.05 * std::sqrt(rho * a * a / K);
+  const double k = 10 * K * a * a / hc, load = 0.1 * k * hc;  // 0.1 hc static penetration
+  Points x = crossing_ridges(L, 0.7 * hc);
+  Contact c(two_triangles(), 6, a, K, 1, 0, 0.0, x);
+  std::vector<double> mass(6, 1e6);  // ridge 3-4-5 held
+  for (int i = 0; i < 3; ++i) mass[static_cast<std::size_t>(i)] = m;
+  // Half the critical damping of the rigid ridge on the pair's spring.
+  const double damp = std::sqrt(k * 3 * m);
+  double v = 0.0, zmin = 1e9;
+  for (int step = 0; step < 6000; ++step) {
+    if (c.needs_rebuild(x)) c.rebuild(x);
+    ASSERT_EQ(c.active_pairs(x), 0u) << "a node-triangle pair sees the ridges at step " << step;
+    Points F = Points::Zero(6, 3);
+    c.add_forces(x, F, mass, 0.5 * m);  // reduced mass 1.6 m: not scaled
+    const double fz = F(0, 2) + F(1, 2) + F(2, 2) - load - damp * v;
+    v += fz / (3 * m) * dt;
+    for (int i = 0; i < 3; ++i) x(i, 2) += v * dt;
+    zmin = std::min(zmin, x(0, 2));
+    ASSERT_GT(x(0, 2), 0.0) << "edge 0-1 passed through edge 3-4 at step " << step;
+  }
+  EXPECT_NEAR(x(0, 2), 0.4 * hc, 1e-6 * hc);  // settled: k (0.5 hc - z) = load
+  EXPECT_GT(zmin, 0.1 * hc);
 }
