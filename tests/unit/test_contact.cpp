@@ -9,6 +9,7 @@
 #include <cstring>
 #include <random>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "core/error.hpp"
@@ -945,4 +946,34 @@ TEST(Contact, CrossingRidgesPushedTogetherStopAtTheEdgePair) {
   }
   EXPECT_NEAR(x(0, 2), 0.4 * hc, 1e-6 * hc);  // settled: k (0.5 hc - z) = load
   EXPECT_GT(zmin, 0.1 * hc);
+}
+
+TEST(Contact, EdgePairForcesAreSameBytesForAnyThreadCountAndRestart) {
+  TwoSheets s = two_sheets(60, 9);
+  Points y = s.x;
+  y.col(2).array() *= 0.4;  // gap 0.06 a = 0.3 hc: edge pairs loaded
+  std::vector<double> mass(static_cast<std::size_t>(s.x.rows()));
+  for (std::size_t i = 0; i < mass.size(); ++i)
+    mass[i] = 0.01 * s.a * s.a * s.a * (0.002 + 0.5 * static_cast<double>(i % 7) / 7.0);
+  const double m_ref = 0.5 * 0.01 * s.a * s.a * s.a;
+  auto run = [&](int threads, const Points& anchor) {
+    omp_set_num_threads(threads);
+    Contact c(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, s.x);
+    c.rebuild(anchor);
+    Points F = Points::Constant(s.x.rows(), 3, 0.125);
+    c.add_forces(y, F, mass, m_ref);
+    return std::make_tuple(c.edge_pair_first(), c.edge_pair_second(), F, c.loaded_edge_pairs(y));
+  };
+  const auto [a1, b1, F1, n1] = run(1, s.x);
+  const auto [a2, b2, F2, n2] = run(2, s.x);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_GT(n1, 1000u);
+  EXPECT_EQ(n1, n2);
+  EXPECT_EQ(a1, a2);
+  EXPECT_EQ(b1, b2);
+  EXPECT_EQ(0, std::memcmp(F1.data(), F2.data(), sizeof(double) * F1.size()));
+  // Rebuilt at the same anchor after a restart: the same lists.
+  const auto [a3, b3, F3, n3] = run(1, s.x);
+  EXPECT_EQ(a1, a3);
+  EXPECT_EQ(0, std::memcmp(F1.data(), F3.data(), sizeof(double) * F1.size()));
 }
