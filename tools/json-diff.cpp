@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "compare/json_compare.hpp"
+#include "compare/json_document.hpp"
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
@@ -14,17 +15,6 @@ std::string path_a, path_b;
 double rtol = 1e-9, atol = 1e-12;
 int max_reports = 20;
 std::vector<std::string> ignore;
-
-nlohmann::ordered_json parse(const std::string& path) {
-  return with_context("reading " + (path == "-" ? std::string("stdin") : path), [&] {
-    std::string text = read_file(path);
-    try {
-      return nlohmann::ordered_json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw Error(std::string("not valid JSON: ") + e.what());
-    }
-  });
-}
 }  // namespace
 
 ToolSpec spec() {
@@ -54,7 +44,7 @@ void usage(CLI::App& app) {
 
 void run() {
   if (path_a == "-" && path_b == "-") throw UsageError("only one of A and B can be stdin");
-  auto a = parse(path_a), b = parse(path_b);
+  auto a = read_json(path_a), b = read_json(path_b);
   JsonComparison r = json_compare(a, b, Tolerance{rtol, atol}, max_reports, ignore);
   if (r.same()) {
     info(path_a + " and " + path_b + " agree");

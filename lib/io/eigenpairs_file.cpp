@@ -63,6 +63,11 @@ void read_eigenpairs(const std::string& path, Eigen::Index vertices, std::uint64
                      Eigen::VectorXd& values, Eigen::MatrixXd& vectors) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("reading " + path + ": cannot open");
+  read_eigenpairs(in, path, vertices, mesh_sum, values, vectors);
+}
+
+void read_eigenpairs(std::istream& in, const std::string& path, Eigen::Index vertices,
+                     std::uint64_t mesh_sum, Eigen::VectorXd& values, Eigen::MatrixXd& vectors) {
   char magic[8];
   std::uint64_t head[3];
   in.read(magic, 8);

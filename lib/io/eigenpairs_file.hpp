@@ -8,6 +8,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
+#include <istream>
 #include <string>
 
 #include "mesh/mesh.hpp"
@@ -27,6 +28,11 @@ void write_eigenpairs(const std::string& path, const Eigen::VectorXd& values,
 // checksum differ from `vertices` and `mesh_sum`).
 void read_eigenpairs(const std::string& path, Eigen::Index vertices, std::uint64_t mesh_sum,
                      Eigen::VectorXd& values, Eigen::MatrixXd& vectors);
+
+// The same from an open binary stream (what the fuzz target feeds from
+// memory); `source` names it in messages as `path` does above.
+void read_eigenpairs(std::istream& in, const std::string& source, Eigen::Index vertices,
+                     std::uint64_t mesh_sum, Eigen::VectorXd& values, Eigen::MatrixXd& vectors);
 
 // Size in bytes of the file of N eigenpairs on #V vertices: the 32-byte
 // header, N eigenvalues, #V N eigenvector entries (8 bytes each) and the
