@@ -397,8 +397,13 @@ class Reader {
   double version_ = 4.2;
 };
 
+// A reader hands out valid meshes only: BINARY data can hold NaN or
+// infinite coordinates and values, which parsing alone lets through (found
+// by tests/fuzz/fuzz_vtk.cpp, docs/design.md section 6).
 Mesh read(const std::string& bytes, const std::string&) {
-  return Reader(bytes).run();
+  Mesh m = Reader(bytes).run();
+  validate(m);
+  return m;
 }
 
 // ---------------------------------------------------------------- writing

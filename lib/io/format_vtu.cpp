@@ -381,7 +381,7 @@ long long count_attr(const XmlNode& n, const char* key) {
 }
 
 // `source` is not repeated in messages: read_mesh() already names the file.
-Mesh read(const std::string& bytes, const std::string& /*source*/) {
+Mesh parse(const std::string& bytes) {
   {
     XmlDocument doc = xml_parse(bytes, "AppendedData");
     const XmlNode& root = *doc.root;
@@ -541,6 +541,15 @@ Mesh read(const std::string& bytes, const std::string& /*source*/) {
     data_section("CellData", m.cell_data, static_cast<std::size_t>(ncells));
     return m;
   }
+}
+
+// A reader hands out valid meshes only: binary data can hold NaN or infinite
+// coordinates and values, which parsing alone lets through (found by
+// tests/fuzz/fuzz_vtu.cpp).
+Mesh read(const std::string& bytes, const std::string& /*source*/) {
+  Mesh m = parse(bytes);
+  validate(m);
+  return m;
 }
 
 bool sniff(std::string_view head) {
