@@ -29,6 +29,8 @@ test_pkgs=(
   connectome-workbench # tests only: wb_command opens our GIFTI files (tests/cli/gifti_workbench.sh)
   python3-nibabel    # tests only: reads our GIFTI, writes FreeSurfer surfaces for our readers
   python3-vtk9       # tests only: reads our .pvd/.vtu time series (tests/cli/paraview_series.sh)
+  clang libclang-rt-14-dev  # tests only: libFuzzer targets (make fuzz, tests/run.sh) and TSan
+  libomp-dev         # tests only: LLVM's OpenMP with its Archer tool for make test-tsan
 )
 [ "${1:-}" = test ] && pkgs+=("${test_pkgs[@]}")
 missing=()
