@@ -6,6 +6,9 @@
 #   make paper      the study (pipelines/paper.mk)
 # Override OPT for a debug build: make OPT="-O0 -g".
 
+# SANITIZE=address,undefined|thread: a sanitizer build in its own folder.
+include mk/sanitize.mk
+
 CXX      ?= g++
 OPT      ?= -O3 -march=native -DNDEBUG
 CXXFLAGS ?= $(OPT)
@@ -122,3 +125,7 @@ clean:
 	rm -rf $(BUILD)
 
 -include $(LIB_OBJ:.o=.d) $(TOOL_OBJ:.o=.d) $(MAIN_OBJ:.o=.d) $(UNIT_OBJ:.o=.d) $(BENCH_OBJ:.o=.d) $(SUPPORT_OBJ:.o=.d)
+
+# Fuzz targets (make fuzz) and the sanitizer test targets, kept apart from
+# the build rules above.
+include mk/fuzz.mk mk/sanitize-targets.mk
