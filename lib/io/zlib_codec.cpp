@@ -25,7 +25,12 @@ std::vector<std::uint8_t> zlib_uncompress(const void* data, std::size_t n,
   std::memset(&s, 0, sizeof s);
   // 15 + 32: maximum window, automatic zlib/gzip header detection.
   if (inflateInit2(&s, 15 + 32) != Z_OK) throw Error("zlib initialisation failed");
-  std::vector<std::uint8_t> out(expected_size != kUnknownSize ? expected_size
+  // A header's expected size is only a claim: deflate inflates at most
+  // 1032:1, so never allocate more than n bytes can give (a 69-byte PNG
+  // announcing 32768 x 32768 RGBA asked for 4.3 GB; docs/design.md
+  // section 6, fuzz findings). Grown below when a stream gives more.
+  const std::size_t most = n * 1032 + 1024;
+  std::vector<std::uint8_t> out(expected_size != kUnknownSize ? std::min(expected_size, most)
                                                               : std::max<std::size_t>(n * 4, 64));
   s.next_in = const_cast<Bytef*>(static_cast<const Bytef*>(data));
   s.avail_in = static_cast<uInt>(n);
@@ -33,7 +38,7 @@ std::vector<std::uint8_t> zlib_uncompress(const void* data, std::size_t n,
   int rc = Z_OK;
   for (;;) {
     if (produced == out.size()) {
-      if (expected_size != kUnknownSize) {
+      if (expected_size != kUnknownSize && out.size() == expected_size) {
         // Output full: the stream must end here.
         std::uint8_t extra;
         s.next_out = &extra;
@@ -46,7 +51,8 @@ std::vector<std::uint8_t> zlib_uncompress(const void* data, std::size_t n,
                       std::to_string(expected_size) + " bytes");
         throw Error(std::string("zlib error: ") + (s.msg ? s.msg : "corrupt data"));
       }
-      out.resize(out.size() * 2);
+      out.resize(expected_size != kUnknownSize ? std::min(out.size() * 2, expected_size)
+                                               : out.size() * 2);
     }
     s.next_out = out.data() + produced;
     s.avail_out = static_cast<uInt>(out.size() - produced);

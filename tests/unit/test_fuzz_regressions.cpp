@@ -3,11 +3,17 @@
 // base64 (the fuzzer's saved file, unchanged).
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <string>
 
 #include "core/error.hpp"
 #include "io/base64.hpp"
 #include "io/formats.hpp"
+#include "io/zlib_codec.hpp"
+#include "render/png_read.hpp"
 
 using namespace foldkit;
 
@@ -76,4 +82,66 @@ TEST(FuzzRegressions, VtuAndAsciiVtkNonFiniteValues) {
       "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
       "0 0 0 1 0 0 0 1 0 0 0 -1e999\nPOLYGONS 4 16\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
   expect_refused(vtk_format(), vtk, "point 3 has a non-finite coordinate");
+}
+
+// fuzz_png (input made by hand from reading zlib_uncompress, then confirmed
+// by the target: "libFuzzer: out-of-memory (malloc(4295000064))"): a 69-byte
+// PNG announcing 32768 x 32768 RGBA made the decoder allocate the whole
+// 4.3 GB image before inflating 100 bytes. Now refused without the
+// allocation: the child process below gets 512 MB of address space.
+TEST(FuzzRegressions, PngHugeHeaderSmallData) {
+  const std::string png = bytes_of(
+      "iVBORw0KGgoAAAANSUhEUgAAgAAAAIAACAYAAADEfKN/"
+      "AAAADElEQVR4nGNgoD0AAABkAAGGZDw1AAAAAElFTkSuQmCC");
+  ASSERT_EQ(png.size(), 69u);
+  try {
+    png_decode(png, "huge.png");
+    FAIL() << "decoded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("zlib data inflates to 100 bytes, expected 4295000064"),
+              std::string::npos)
+        << e.what();
+  }
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "address-space limit not applicable under a sanitizer (its shadow memory)";
+#else
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const rlimit lim{512u << 20, 512u << 20};
+    setrlimit(RLIMIT_AS, &lim);
+    try {
+      png_decode(png, "huge.png");
+    } catch (const Error& e) {
+      _exit(std::string(e.what()).find("out of memory") == std::string::npos ? 0 : 2);
+    } catch (...) {
+      _exit(3);
+    }
+    _exit(4);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << "exit " << WEXITSTATUS(status) << " (2: out of memory)";
+#endif
+}
+
+// The same cap for every zlib user: a claim far beyond what the input can
+// inflate to is checked against the data, not allocated.
+TEST(FuzzRegressions, ZlibExpectedSizeIsOnlyAClaim) {
+  const std::string text(1000, 'a');
+  const auto z = zlib_compress(text.data(), text.size());
+  EXPECT_EQ(zlib_uncompress(z.data(), z.size(), 1000).size(), 1000u);
+  try {
+    zlib_uncompress(z.data(), z.size(), std::size_t(1) << 40);
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "zlib data inflates to 1000 bytes, expected 1099511627776");
+  }
+  try {
+    zlib_uncompress(z.data(), z.size(), 999);
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "zlib data inflates to more than the expected 999 bytes");
+  }
 }
