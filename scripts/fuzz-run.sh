@@ -8,7 +8,9 @@
 # results for the json and volume_csv targets. Prints one line per target:
 #   target  execs  exec/s  cov  ft  corpus  findings  status
 # and exits 1 when a target found something (the input is saved in
-# $FUZZ_BUILD/findings/<target>/; libFuzzer's report in $FUZZ_BUILD/logs/).
+# $FUZZ_BUILD/findings/<target>/; libFuzzer's report in
+# $FUZZ_BUILD/logs/<target>.<mode>.<pid>.log, one per run, so a campaign and a
+# test run side by side do not share a log).
 set -u
 mode=$1 amount=$2
 shift 2
@@ -36,7 +38,7 @@ status=0
 printf '%-16s %10s %7s %6s %6s %7s %8s  %s\n' target execs exec/s cov ft corpus findings status
 for t in "$@"; do
   bin=$B/bin/fuzz_$t
-  corpus=$B/corpus/$t findings=$B/findings/$t log=$B/logs/$t.log
+  corpus=$B/corpus/$t findings=$B/findings/$t log=$B/logs/$t.$mode.$$.log
   mkdir -p "$corpus" "$findings" "$B/logs" "$seeds/$t"
   dict=()
   [ -f "$root/tests/fuzz/$t.dict" ] && dict=(-dict="$root/tests/fuzz/$t.dict")
