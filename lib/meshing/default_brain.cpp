@@ -16,7 +16,9 @@ double hemisphere(double x, double y_local, double z, const DefaultBrainShape& s
   const double w = s.ay * (1.0 - s.taper * x);
   const double h = z >= 0 ? (z / s.az_top) * (z / s.az_top)
                           : std::pow(std::fabs(z / s.az_bottom), s.bottom_exponent);
-  const double g = x * x + (y_local / w) * (y_local / w) + h;
+  // pow only off the default, so the default shape keeps its bytes.
+  const double px = s.pole_exponent == 2.0 ? x * x : std::pow(std::fabs(x), s.pole_exponent);
+  const double g = px + (y_local / w) * (y_local / w) + h;
   return (std::sqrt(g) - 1.0) * s.distance_scale;
 }
 }  // namespace
@@ -30,7 +32,8 @@ double default_brain_implicit(const Eigen::Vector3d& p, const DefaultBrainShape&
 
 void default_brain_bounding_ball(const DefaultBrainShape& s, Eigen::Vector3d& centre,
                                  double& radius) {
-  // Generous: the hemispheres reach x = +-1, |y| <= s + ay (1 + taper), and
+  // Generous: the hemispheres reach x = +-1 for any pole exponent (|x| <= 1
+  // wherever G <= 1), |y| <= s + ay (1 + taper), and
   // z in [-az_bottom, az_top]; the blend only adds about blend / 4.
   centre.setZero();
   const double ymax = s.hemisphere_offset + s.ay * (1.0 + s.taper) + s.blend;

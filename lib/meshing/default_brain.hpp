@@ -12,7 +12,9 @@
 //     w(x)  = ay (1 - taper x)                 narrower frontal pole
 //     h(z)  = (z / az_top)^2            z >= 0 (dome)
 //           = |z / az_bottom|^bottom_exponent  z < 0 (flattened base)
-//     G(p)  = x^2 + (y' / w(x))^2 + h(z)
+//     G(p)  = |x|^pole_exponent + (y' / w(x))^2 + h(z)
+//                                           (2: ellipsoidal; > 2 blunter
+//                                           frontal and occipital poles)
 //     F_l(p) = (sqrt(G) - 1) r              r = distance_scale, so F ~ the
 //                                           signed distance near the surface
 //   the right hemisphere F_r is the mirror image (y -> -y);
@@ -40,6 +42,7 @@ struct DefaultBrainShape {
   double az_bottom = 0.495;         // depth of the base below z = 0
   double bottom_exponent = 3.0;     // > 2 flattens the base
   double taper = 0.10;              // relative narrowing per unit x (frontal, +x)
+  double pole_exponent = 2.0;       // exponent of |x|: > 2 blunts the x poles (>= 1)
   double blend = 0.10;              // smooth-minimum radius (rounds the groove)
   double distance_scale = 0.6;      // r: scales F to about a signed distance
   bool half = false;                // one hemisphere (the left, y > 0) instead of two
