@@ -61,6 +61,20 @@ void usage(CLI::App& app) {
   app.add_option("--growth-normal", opt.normal, "tet_normal axis: z (default) or y")
       ->check(CLI::IsMember({"x", "y", "z"}))
       ->capture_default_str();
+  app.add_option("--film-layers", opt.p.film_layers,
+                 "graded mesh: layers through the top --film-thickness (0 = uniform grid); "
+                 "mesh_spacing becomes the smallest cell edge")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--film-thickness", opt.p.film_thickness,
+                 "film thickness h of the graded mesh, model units, in (0, nz spacing)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--mirror-cells", opt.p.mirror_cells,
+               "mirror every odd cell along x, so the roller ends are exact mirror planes of "
+               "the mesh (a flat film then stays flat)");
+  app.add_flag("--sharp-film", opt.p.sharp_film,
+               "growth_mask 1 in the film's tets and 0 below (needs --film-layers; run grow "
+               "with a large --thickness-mm so gm is 1 in the film: a sharp film)");
 }
 
 void run() {
@@ -69,6 +83,7 @@ void run() {
   write_state(s, opt.output);
   info("slab " + std::to_string(s.X.rows()) + " nodes, " + std::to_string(s.tets.rows()) +
        " tets, Lx = " + std::to_string(opt.p.nx * opt.p.spacing) +
+       (opt.p.film_layers > 0 ? ", mesh_spacing = " + std::to_string(s.mesh_spacing) : "") +
        ", Lz = " + std::to_string(opt.p.nz * opt.p.spacing) + " model units");
 }
 
