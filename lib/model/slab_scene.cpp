@@ -59,7 +59,8 @@ State slab_scene(const SlabSceneParams& p) {
   if (p.sharp_film && p.film_layers == 0) throw Error("slab scene: a sharp film needs film layers");
   const std::vector<double> lv = slab_levels(p);
   double dz = p.spacing;
-  for (std::size_t k = 1; k < lv.size(); ++k) dz = std::min(dz, lv[k] - lv[k - 1]);
+  if (p.film_layers > 0)  // the uniform grid keeps mesh_spacing = a exactly
+    for (std::size_t k = 1; k < lv.size(); ++k) dz = std::min(dz, lv[k] - lv[k - 1]);
   if (!(p.amplitude >= 0) || !(p.amplitude < 0.25 * dz))
     throw Error("slab scene: imperfection amplitude must be in [0, spacing/4)");
   const int nzl = static_cast<int>(lv.size()) - 1;  // cell layers

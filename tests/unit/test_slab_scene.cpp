@@ -156,3 +156,47 @@ TEST(WrinkleMeasure, TurningAngleOfAKink) {
   for (int j = 0; j <= 1; ++j) s.x(slab_node(p, 2, j, 1), 2) -= 1;
   EXPECT_NEAR(wrinkle_measure(s).max_turn_deg, 90.0, 1e-9);
 }
+
+TEST(SlabScene, GradedSharpFilmAndMirrorCells) {
+  SlabSceneParams p;
+  p.nx = 4;
+  p.ny = 1;
+  p.nz = 5;
+  p.spacing = 0.1;
+  p.amplitude = 0;
+  p.film_layers = 4;
+  p.film_thickness = 0.2;
+  p.sharp_film = true;
+  p.mirror_cells = true;
+  // Substrate 0.3 in ceil(0.3 / 0.1) = 3 layers, film 0.2 in 4 layers of 0.05.
+  const std::vector<double> lv = slab_levels(p);
+  const std::vector<double> want = {0, 0.1, 0.2, 0.3, 0.35, 0.4, 0.45, 0.5};
+  ASSERT_EQ(lv.size(), want.size());
+  for (std::size_t k = 0; k < lv.size(); ++k) EXPECT_NEAR(lv[k], want[k], 1e-15);
+  const State s = slab_scene(p);
+  EXPECT_EQ(s.tets.rows(), 6 * 4 * 1 * 7);
+  EXPECT_NEAR(s.mesh_spacing, 0.05, 1e-15);
+  double vol = 0, film = 0;
+  for (int t = 0; t < s.tets.rows(); ++t) {
+    const double v =
+        tet_volume(s.X.row(s.tets(t, 0)).transpose(), s.X.row(s.tets(t, 1)).transpose(),
+                   s.X.row(s.tets(t, 2)).transpose(), s.X.row(s.tets(t, 3)).transpose());
+    ASSERT_GT(v, 0) << "tet " << t;
+    vol += v;
+    film += v * s.growth_mask[t];
+  }
+  EXPECT_NEAR(vol, 0.4 * 0.1 * 0.5, 1e-14);
+  EXPECT_NEAR(film, 0.4 * 0.1 * 0.2, 1e-14);  // mask 1 exactly in the film
+  // Mirror cells still conform: 2 triangles per boundary square.
+  EXPECT_EQ(boundary_faces(s.tets).rows(), 4 * (4 * 1 + 4 * 7 + 1 * 7));
+  p.sharp_film = false;
+  EXPECT_THROW(
+      [] {
+        SlabSceneParams q;
+        q.sharp_film = true;
+        slab_scene(q);
+      }(),
+      Error);
+  p.film_thickness = 0.5;
+  EXPECT_THROW(slab_scene(p), Error);
+}
