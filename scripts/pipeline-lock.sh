@@ -9,8 +9,14 @@ dir=$1 owner=$2
 mkdir -p "$dir" || { echo "cannot create $dir"; exit 0; }
 exec 9>>"$dir/.lock" || { echo "cannot open $dir/.lock"; exit 0; }
 if ! flock -n 9; then
-  echo "busy: held by make pid $(cat "$dir/.lock.owner" 2>/dev/null || echo '?')"
-  exit 0
+  holder=$(cat "$dir/.lock.owner" 2>/dev/null || echo '?')
+  # The holder's watcher notices its make has ended within 0.2 s; a make
+  # started right after the last one (make; make) waits for that release
+  # instead of being refused.
+  if [ "$holder" = '?' ] || kill -0 "$holder" 2>/dev/null || ! flock -w 3 9; then
+    echo "busy: held by make pid $holder"
+    exit 0
+  fi
 fi
 echo "$owner" >"$dir/.lock.owner"
 # The holder inherits the locked descriptor; flock locks belong to the open
