@@ -2,7 +2,7 @@
 // closed surface, as slam does it (docs/design.md section 5, issue 5). Thin adapter:
 // lib/surface_check, mean_curvature, zscore_clip, laplace_beltrami,
 // eigen_solve, pinch_check, spectrum_bands, spangy_report, eigenpairs_file,
-// spangy_memory.
+// spangy_memory, choose_eigenpairs.
 // GCC 12 false positive inside Eigen AVX-512 GEMM kernels.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
@@ -23,6 +24,7 @@
 #include "measure/zscore_clip.hpp"
 #include "mesh/surface_check.hpp"
 #include "mesh/surface_measures.hpp"
+#include "spectral/choose_eigenpairs.hpp"
 #include "spectral/eigen_solve.hpp"
 #include "spectral/laplace_beltrami.hpp"
 #include "spectral/mean_curvature.hpp"
@@ -38,7 +40,11 @@ namespace {
 struct Options {
   std::string input, output = "-", vertex_out, eigen_out, eigen_in, curvature,
                      curvature_array = "mean_curvature";
-  int eigenpairs = 1500;
+  int eigenpairs = kStudyEigenpairs;
+  // --eigenpairs as given: a count, or "band6" (N chosen from the surface,
+  // spectral/choose_eigenpairs.hpp); band6 then holds the choice made.
+  std::string eigenpairs_arg = std::to_string(kStudyEigenpairs);
+  std::optional<EigenpairChoice> band6;
   bool no_clip = false;
   int max_iterations = 3000;
   int slice = 0;
@@ -135,17 +141,40 @@ void check_pinch(double l1, double l2, double area, const std::string& src,
   warn(what + " (--allow-pinched)");
 }
 
+// --eigenpairs band6: N from the surface, once lambda_1 is known (the pinch
+// check's solve), counted by inertia; then the memory check for that N.
+void choose_band6(const SparseMatrixd& L, const SparseMatrixd& B, const EigenPairs& low, int n,
+                  double area, const std::string& src, SpangyMemory& mem) {
+  if (low.values.size() < 2)
+    throw Error(src + ": too few vertices to choose N (--eigenpairs band6)");
+  const double scale = 4 * M_PI / area;
+  *opt.band6 = with_context(src + ": choosing N", [&] {
+    return choose_eigenpairs([&](double s) { return eigenvalues_below(L, B, s, scale); },
+                             low.values[1], area);
+  });
+  const EigenpairChoice& c = *opt.band6;
+  info("--eigenpairs band6: N = " + std::to_string(c.eigenpairs) + " (eigenvalues below " +
+       format_number(c.end_ratio, "%g") + " lambda_1: " + std::to_string(c.below_end) +
+       "; Weyl's estimate " + format_number(c.weyl_estimate, "%.0f") + ")");
+  if (c.eigenpairs >= n)
+    throw Error(src + ": --eigenpairs band6 needs N = " + std::to_string(c.eigenpairs) +
+                " eigenpairs (band 6 up to " + format_number(c.end_ratio, "%g") +
+                " lambda_1), which must be below the vertex count " + std::to_string(n) +
+                "; give N or refine the mesh");
+  opt.eigenpairs = c.eigenpairs;
+  mem = check_memory(L, n, src);
+}
+
 // The eigenpairs: read from --eigen-in, or solved for (after the pinch
 // check on the three lowest).
 EigenPairs eigenpairs(const SparseMatrixd& L, const SparseMatrixd& B, int n, std::uint64_t sum,
-                      double area, const std::string& src) {
+                      double area, const std::string& src, SpangyMemory& mem) {
   EigenPairs e;
-  const int N = opt.eigenpairs;
   if (!opt.eigen_in.empty()) {
     read_eigenpairs(opt.eigen_in, n, sum, e.values, e.vectors);
-    if (e.values.size() != N)
+    if (e.values.size() != opt.eigenpairs)
       warn(opt.eigen_in + " holds " + std::to_string(e.values.size()) +
-           " eigenpairs; using them (not --eigenpairs " + std::to_string(N) + ")");
+           " eigenpairs; using them (not --eigenpairs " + std::to_string(opt.eigenpairs) + ")");
     if (e.values.size() >= 3)
       check_pinch(e.values[1], e.values[2], area, src, " (" + opt.eigen_in + ")");
     return e;
@@ -154,6 +183,8 @@ EigenPairs eigenpairs(const SparseMatrixd& L, const SparseMatrixd& B, int n, std
   const EigenPairs low =
       with_context(src + ": pinch check", [&] { return eigen_solve(L, B, std::min(3, n - 1)); });
   if (low.values.size() >= 3) check_pinch(low.values[1], low.values[2], area, src, "");
+  if (opt.band6) choose_band6(L, B, low, n, area, src, mem);
+  const int N = opt.eigenpairs;
   EigenSolveOptions o;
   o.max_iterations = opt.max_iterations;
   o.slice_eigenpairs = opt.slice;
@@ -207,7 +238,9 @@ ToolSpec spec() {
           "first), relative_power (band / sum of bands 1..), folding_power, parcels "
           "(connected regions per dominant band label), sum_c2 and integral_h2 (their "
           "agreement shows how much of H the N eigenpairs hold), timings_s, memory_estimate_gib "
-          "(estimated peak memory of the run for this --threads).\n\n"
+          "(estimated peak memory of the run for this --threads); with --eigenpairs band6 also "
+          "eigenpairs_rule (rule, end_ratio, lambda_1, end_lambda, weyl_estimate, below_end, "
+          "eigenpairs: the N chosen).\n\n"
           "Refused (exit 1) before the eigen-solve: runs whose estimated memory exceeds "
           "--max-memory-gib, and pinched surfaces (nearly disconnected lobes, whose lambda_1 is a "
           "neck mode: lambda_1 A / (8 pi) below 0.25 with lambda_2 / lambda_1 above 5, or below "
@@ -220,9 +253,17 @@ ToolSpec spec() {
 void usage(CLI::App& app) {
   app.add_option("SURFACE", opt.input, "closed triangle surface (mm); - = stdin")->required();
   add_output(app, "-o,--output", opt.output, "JSON result; - = stdout")->capture_default_str();
-  app.add_option("--eigenpairs", opt.eigenpairs,
-                 "number N of Laplace-Beltrami eigenpairs (below the vertex count)")
-      ->check(CLI::PositiveNumber)
+  app.add_option("--eigenpairs", opt.eigenpairs_arg,
+                 "number N of Laplace-Beltrami eigenpairs (below the vertex count; 1500 as in "
+                 "the study), or band6: N chosen from the surface, the eigenvalues below 2048 "
+                 "lambda_1 (inertia count) plus one, so that band 6 ends at the same multiple of "
+                 "lambda_1 on every surface")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return parse_eigenpairs(v) ? std::string()
+                                       : "must be a positive count or band6, not '" + v + "'";
+          },
+          "N|band6"))
       ->capture_default_str();
   add_output(app, "--vertex-out", opt.vertex_out,
              "surface .vtu with mean_curvature, dominant_band, band_k point data");
@@ -260,6 +301,14 @@ void run() {
   Eigen::setNbThreads(1);
   if (!opt.eigen_in.empty() && !opt.eigen_out.empty())
     throw UsageError("--eigen-in and --eigen-out together: nothing new to save");
+  // --eigenpairs band6 (a count otherwise; CLI11 checked it is one or the other).
+  opt.eigenpairs = parse_eigenpairs(opt.eigenpairs_arg).value_or(kStudyEigenpairs);
+  if (opt.eigenpairs == 0) {
+    if (!opt.eigen_in.empty())
+      throw UsageError(
+          "--eigenpairs band6 chooses N for a solve; with --eigen-in the file's N is used");
+    opt.band6 = EigenpairChoice{};
+  }
   const auto t_all = Clock::now();
   const std::string src = opt.input == "-" ? "stdin" : opt.input;
   Mesh m = read_mesh(opt.input);
@@ -267,7 +316,7 @@ void run() {
   const Tris F = m.cells;
   with_context(src, [&] { surface_check(m.points, F); });
   const int n = static_cast<int>(m.num_points());
-  if (opt.eigenpairs >= n && opt.eigen_in.empty())
+  if (!opt.band6 && opt.eigenpairs >= n && opt.eigen_in.empty())
     throw Error(src + ": --eigenpairs " + std::to_string(opt.eigenpairs) +
                 " must be below the vertex count " + std::to_string(n));
 
@@ -283,11 +332,13 @@ void run() {
   laplace_beltrami(m.points, F, L, B);
   r.area_mm2 = total_area(m.points, F);
   r.timings.assembly = since(t);
-  const SpangyMemory mem = check_memory(L, n, src);
+  // A fixed N is checked now; band6 once N is chosen (in eigenpairs()).
+  SpangyMemory mem;
+  if (!opt.band6) mem = check_memory(L, n, src);
 
   t = Clock::now();
   const std::uint64_t sum = mesh_checksum(m.points, F);
-  const EigenPairs e = eigenpairs(L, B, n, sum, r.area_mm2, src);
+  const EigenPairs e = eigenpairs(L, B, n, sum, r.area_mm2, src, mem);
   const double t_eig = since(t);
 
   t = Clock::now();
@@ -309,6 +360,7 @@ void run() {
   r.timings.total = since(t_all);
   if (opt.eigen_in.empty()) r.solver = e.stats;
   r.memory_estimate_gib = mem.total / kGiB;
+  if (opt.band6) r.eigenpairs_rule = eigenpair_choice_json(*opt.band6);
   const nlohmann::ordered_json j = spangy_report(r);
   if (nb < 7)
     warn(src + ": only " + std::to_string(nb) + " bands (B0..B" + std::to_string(nb - 1) +

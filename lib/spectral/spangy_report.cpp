@@ -17,6 +17,7 @@ nlohmann::ordered_json spangy_report(const SpangyReportInput& in) {
   j["area_mm2"] = in.area_mm2;
   j["GA"] = in.ga ? json(*in.ga) : json(nullptr);
   j["eigenpairs"] = N;
+  if (!in.eigenpairs_rule.is_null()) j["eigenpairs_rule"] = in.eigenpairs_rule;
   j["lambda_1"] = lambda[1];
   j["lambda_max"] = lambda[N - 1];
   j["curvature"] = in.curvature;

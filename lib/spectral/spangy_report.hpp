@@ -33,6 +33,8 @@ struct SpangyReportInput {
   SpangyTimings timings;
   std::optional<EigenSolveStats> solver;  // its counts, when the eigenpairs were solved for
   double memory_estimate_gib = 0;
+  // How N was chosen (choose_eigenpairs.hpp), null for a fixed --eigenpairs N.
+  nlohmann::ordered_json eigenpairs_rule;
 };
 
 // Keys in this order: surface, vertices, area_mm2, GA (or null), eigenpairs
@@ -44,6 +46,7 @@ struct SpangyReportInput {
 // than 7 bands), parcels ({band, positive, negative} for bands 1..), sum_c2,
 // integral_h2, timings_s, eigen_solver (slices, operator_applies, restarts;
 // only with `solver`), memory_estimate_gib.
+// When eigenpairs_rule is not null it follows eigenpairs, as key eigenpairs_rule.
 nlohmann::ordered_json spangy_report(const SpangyReportInput& in);
 
 }  // namespace foldkit
