@@ -16,7 +16,7 @@
 # submit folder; submit-paper.sh passes --chdir); the binaries are build/bin
 # unless BIN=... is given. The
 # resources below fit the finest mesh of the study (a = 0.022: 407k tets,
-# grow about 0.35 GiB, mesh-prep 0.2 GiB, spangy N = 1700 a few GiB) with
+# grow about 0.35 GiB, mesh-prep 0.2 GiB, spangy N = 1500 and band6 a few GiB) with
 # room; a failed or preempted task leaves no half file and its rerun (the
 # same sbatch, or --array=<i>) resumes from its last finished state.
 #SBATCH --job-name=foldkit-paper

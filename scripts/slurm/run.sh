@@ -30,7 +30,7 @@
 #              run here with --max-memory-gib 1e-9, which stops before the
 #              eigen-solve and names it) x 1.25 + 256 MiB; when the probe
 #              gives no estimate, 256 MiB + 16 bytes x V x N (N from
-#              --eigenpairs, default 1500).
+#              --eigenpairs, default 1500, 4000 for band6).
 #   CPUs are capped at --max-cpus (default 8), memory is rounded up to MiB.
 set -u
 name='' kind='' input='' cpus='' mem='' maxcpus=8 retries=0 submit=srun logs=slurm-logs opts=''
@@ -82,6 +82,8 @@ case $kind in
         mem=$(awk -v g="$gib" 'BEGIN { printf "%d", 256 + g * 1.25 * 1024 + 0.999 }')
       else
         n=$(printf '%s\n' "$@" | awk 'p { print; exit } $0 == "--eigenpairs" { p = 1 }'); n=${n:-1500}
+        # --eigenpairs band6 chooses N from the surface: about 3000 on the brains.
+        case $n in *[!0-9]*) n=4000 ;; esac
         mem=$(awk -v v="$v" -v n="$n" 'BEGIN { printf "%d", 256 + 16 * v * n / 1048576 + 0.999 }')
       fi
     fi ;;

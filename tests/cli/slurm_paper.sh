@@ -86,11 +86,14 @@ done
 echo "slurm up: $(sinfo -h -o '%P %a %D %t %N')"
 
 # ---- the sweep: local, then through Slurm -------------------------------------
+# The surfaces here have about 300 vertices, fewer than --eigenpairs band6
+# needs (band 6 up to 2048 lambda_1): the second SPANGY run gets a fixed N.
+band6="--eigenpairs 90"
 sweep() {  # sweep DIR [make args...]: states and measures plus the table, in DIR/{w,r}
   local d=$PWD/$1; shift
   make --no-print-directory -C "$root" -f pipelines/paper.mk BIN="$BIN" W="$d/w" R="$d/r" \
     HI="2.48 5.96" GA="${GA_LIST:-22 22.5 23}" SPACING_2.48=0.2 SPACING_5.96=0.2 \
-    SPANGY_OPTS="--eigenpairs 80" -j2 "$@" measures "$d/r/table.csv"
+    SPANGY_OPTS="--eigenpairs 80" SPANGY_BAND6_OPTS="$band6" -j2 "$@" measures "$d/r/table.csv"
 }
 sweep local > local.log 2>&1 || { cat local.log; fail "local sweep failed"; }
 [ -d local/w/slurm ] && fail "a local run made Slurm logs"
@@ -114,7 +117,7 @@ same() {  # same DIR: DIR's results are the bytes of the local run
     n=$((n + 1))
   done
   [ $n -eq 18 ] || fail "expected 18 states, surfaces and GI files, found $n"
-  for f in $(cd local/w && find . -name spangy.json | sort); do
+  for f in $(cd local/w && find . -name 'spangy*.json' | sort); do
     # timings and the memory estimate depend on the run (--threads); the input path on W.
     "$BIN/json-diff" "local/w/$f" "$1/w/$f" --rtol 0 --atol 0 --ignore timings_s \
       --ignore memory_estimate_gib --ignore surface > /dev/null ||
@@ -137,7 +140,7 @@ same sbatch
 PAPER_HI="2.48 5.96" PAPER_TABLES="$PWD/array/r/table.csv" PAPER_LOGS="$PWD/array-logs" \
   SBATCH_OPTS="--cpus-per-task 1 --mem 1G" "$root/scripts/slurm/submit-paper.sh" \
   W="$PWD/array/w" R="$PWD/array/r" GA="22 22.5 23" SPACING_2.48=0.2 SPACING_5.96=0.2 \
-  SPANGY_OPTS="--eigenpairs 80" > array.log 2>&1 || { cat array.log; fail "submit-paper.sh failed"; }
+  SPANGY_OPTS="--eigenpairs 80" SPANGY_BAND6_OPTS="$band6" > array.log 2>&1 || { cat array.log; fail "submit-paper.sh failed"; }
 grep -q "^submitted: array [0-9]*" array.log || { cat array.log; fail "submit-paper.sh printed no job ids"; }
 for _ in $(seq 1 300); do
   [ -z "$(squeue -h -o %i 2> /dev/null)" ] && break
