@@ -263,7 +263,8 @@ void usage(CLI::App& app) {
             return parse_eigenpairs(v) ? std::string()
                                        : "must be a positive count or band6, not '" + v + "'";
           },
-          "N|band6"))
+          ""))
+      ->type_name("N|band6")
       ->capture_default_str();
   add_output(app, "--vertex-out", opt.vertex_out,
              "surface .vtu with mean_curvature, dominant_band, band_k point data");
