@@ -238,9 +238,8 @@ ToolSpec spec() {
           "first), relative_power (band / sum of bands 1..), folding_power, parcels "
           "(connected regions per dominant band label), sum_c2 and integral_h2 (their "
           "agreement shows how much of H the N eigenpairs hold), timings_s, memory_estimate_gib "
-          "(estimated peak memory of the run for this --threads); with --eigenpairs band6 also "
-          "eigenpairs_rule (rule, end_ratio, lambda_1, end_lambda, weyl_estimate, below_end, "
-          "eigenpairs: the N chosen).\n\n"
+          "(estimated peak memory of the run for this --threads); with --eigenpairs band6 "
+          "eigenpairs_rule (the N chosen, how).\n\n"
           "Refused (exit 1) before the eigen-solve: runs whose estimated memory exceeds "
           "--max-memory-gib, and pinched surfaces (nearly disconnected lobes, whose lambda_1 is a "
           "neck mode: lambda_1 A / (8 pi) below 0.25 with lambda_2 / lambda_1 above 5, or below "
@@ -254,10 +253,8 @@ void usage(CLI::App& app) {
   app.add_option("SURFACE", opt.input, "closed triangle surface (mm); - = stdin")->required();
   add_output(app, "-o,--output", opt.output, "JSON result; - = stdout")->capture_default_str();
   app.add_option("--eigenpairs", opt.eigenpairs_arg,
-                 "number N of Laplace-Beltrami eigenpairs (below the vertex count; 1500 as in "
-                 "the study), or band6: N chosen from the surface, the eigenvalues below 2048 "
-                 "lambda_1 (inertia count) plus one, so that band 6 ends at the same multiple of "
-                 "lambda_1 on every surface")
+                 "number N of Laplace-Beltrami eigenpairs (below the vertex count), or band6: N "
+                 "chosen so that band 6 reaches 2048 lambda_1")
       ->check(CLI::Validator(
           [](std::string& v) {
             return parse_eigenpairs(v) ? std::string()

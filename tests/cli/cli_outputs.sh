@@ -26,7 +26,11 @@ expect_error 2 "^--max-memory-gib: must be a finite number, got -inf" -- \
   $BIN/spangy s.vtu --max-memory-gib -inf -o m.json
 expect_error 2 "^--alpha: must be a finite number, got NaN" -- $BIN/grow s.vtu --to-ga 23 --alpha NaN -o g.vtu
 # --help cites the papers a tool implements.
-$BIN/spangy --help | grep -q "^References:" || fail "spangy --help lacks References"
-$BIN/spangy --help | grep -q "Germanaud" || fail "spangy --help does not cite Germanaud 2012"
-$BIN/grow --help | grep -q "Tallinen" || fail "grow --help does not cite Tallinen 2016"
+# To a file first: grep -q exits at the match, and a help longer than one
+# pipe write would then die of SIGPIPE (pipefail).
+$BIN/spangy --help > help.txt
+grep -q "^References:" help.txt || fail "spangy --help lacks References"
+grep -q "Germanaud" help.txt || fail "spangy --help does not cite Germanaud 2012"
+$BIN/grow --help > help.txt
+grep -q "Tallinen" help.txt || fail "grow --help does not cite Tallinen 2016"
 echo "cli outputs ok"

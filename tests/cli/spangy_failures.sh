@@ -12,7 +12,8 @@ expect_error 1 "ico2.off: N = 20 eigenpairs on 162 vertices need about [0-9.e-]+
   --eigen-out e.bin
 [ ! -e r.json ] && [ ! -e v.vtu ] && [ ! -e e.bin ] || fail "a refused run wrote output"
 expect_error 2 "max-memory-gib" -- "$BIN/spangy" ico2.off --max-memory-gib 0
-"$BIN/spangy" --help | grep -q "default 80% of the physical memory" || fail "--help lacks the default"
+"$BIN/spangy" --help > help.txt  # not piped into grep -q: SIGPIPE under pipefail
+grep -q "default 80% of the physical memory" help.txt || fail "--help lacks the default"
 
 # --- Memory estimate against the measured peak RSS (10242 vertices, N = 200:
 # two spectrum slices; a few seconds each).
