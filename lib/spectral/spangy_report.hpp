@@ -36,6 +36,8 @@ struct SpangyReportInput {
   // The N coefficients C_i = H^T B phi_i; written per eigenpair only when set
   // (spangy --coefficients).
   std::optional<Eigen::VectorXd> coefficients;
+  // How N was chosen (choose_eigenpairs.hpp), null for a fixed --eigenpairs N.
+  nlohmann::ordered_json eigenpairs_rule;
 };
 
 // Band k's name and nominal eigenvalue bounds (1/mm^2): "B0" [0, 0]; "Bk"
@@ -57,6 +59,7 @@ std::array<double, 2> band_lambda_range(int k, double lambda_1);
 // wavelength_mm, power, relative_power: the band_* arrays above gathered by
 // band, with names), and coefficients ({lambda: [N], c: [N]}, only with
 // in.coefficients).
+// When eigenpairs_rule is not null it follows eigenpairs, as key eigenpairs_rule.
 nlohmann::ordered_json spangy_report(const SpangyReportInput& in);
 
 // spangy --format csv: one row per band after the header
