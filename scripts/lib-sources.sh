@@ -12,7 +12,10 @@ cd "$(dirname "$0")/.."
 declare -A seen family
 # Headers that declare what several files implement.
 family[io/formats.hpp]=$(echo lib/io/format_*.cpp)
-queue=("$@")
+# The force passes, compiled once per instruction set (force_passes.hpp).
+family[model/force_passes.hpp]=$(echo lib/model/force_passes*.cpp)
+# Every tool links tool_main.cpp (not in the archive): its includes count.
+queue=("$@" lib/core/tool_main.cpp)
 while [ ${#queue[@]} -gt 0 ]; do
   f=${queue[0]}
   queue=("${queue[@]:1}")
