@@ -93,9 +93,10 @@ void usage(CLI::App& app) {
   app.add_option("--ramp", opt.ramp, "growth ramp, model time")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--tol", opt.tol, "relative width of the final strain bracket")
+  app.add_option("--rtol", opt.tol, "relative width of the final strain bracket")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  deprecate(app.add_option("--tol", opt.tol)->check(CLI::PositiveNumber), "--rtol");
   app.add_option("--max-evals", opt.max_evals, "runs per wavelength at most")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -16,7 +16,7 @@ run() {  # name, options
   local name=$1; shift
   [ -s "$OUT/r${R}_$name.json" ] && return 0
   # shellcheck disable=SC2086
-  "$BIN/slab-onset" -q -f --ratio "$R" --lambda-over-h $L --tol 5e-3 --max-evals 6 \
+  "$BIN/slab-onset" -q -f --ratio "$R" --lambda-over-h $L --rtol 5e-3 --max-evals 6 \
     -o "$OUT/r${R}_$name.csv" --summary "$OUT/r${R}_$name.json" "$@"
 }
 run p1_l1_c8 --element linear --film-layers 1 --cells-x 8

@@ -22,6 +22,7 @@ args[montage]="a.png -o o.png";                    float[montage]=""
 args[render]="s.vtu -o o.png";                     float[render]="--zoom"
 args[scene-slab]="-o o.vtu";                       float[scene-slab]="--spacing"
 args[series]="s.vtu -o o.pvd";                     float[series]=""
+args[slab-onset]="--lambda-over-h 2 -o o.csv";     float[slab-onset]="--ratio"
 args[shape-gen]="icosphere -o o.vtu";              float[shape-gen]="--radius"
 args[spangy]="s.vtu";                              float[spangy]="--max-memory-gib"
 args[study-table]="1,s.vtu,g.json,p.json";         float[study-table]=""
@@ -65,7 +66,8 @@ for src in "$root"/tools/*.cpp; do
   if grep -vEx '[A-Z][A-Z_]*' pos.txt; then fail "$t: positional not in upper case (above)"; fi
   n=$((n + 1))
 done
-[ "$n" -eq 17 ] || fail "$n tools checked, expected 17"
+want=$(ls "$root"/tools/*.cpp | wc -l)
+[ "$n" -eq "$want" ] || fail "$n tools checked, expected $want (every tools/*.cpp)"
 
 # A usage error found by the tool itself (not CLI11) has the same two lines.
 usage_error volume-fit "no input" -- "$BIN/volume-fit"

@@ -24,7 +24,8 @@ assert 22 < r["substep_GA_first"] <= r["substep_GA_last"] < 26, r
 assert r["max_base_step_displacement_over_a"] > 0.05, r
 assert 0 < r["deformed_bound_ratio_min"] <= 1, r
 PY
-n=$(awk -F, 'NR > 1 && $9 > 0' log.csv | wc -l)
+# Rows only: the two provenance comments and the header are not steps.
+n=$(grep -v '^#' log.csv | awk -F, 'NR > 1 && $9 > 0' | wc -l)
 [ "$n" = "$($PY -c 'import json; print(json.load(open("r.json"))["substepped_steps"])')" ] ||
   fail "log marks $n sub-stepped steps"
 # The output is the base grid's step closest to t(26), as without sub-steps.
@@ -35,8 +36,8 @@ assert int(numpy.ravel(m.field_data['step'])[0]) == 33
 " || fail "output not on the base grid"
 "$BIN/grow" -q s22.vtu --to-ga 24 -o s24.vtu --dt-scale 14.8 --threads 2
 "$BIN/grow" -q s24.vtu --to-ga 26 -o chained.vtu --threads 1
-cmp -s whole.vtu chained.vtu || fail "segments 22 -> 24 -> 26 differ from 22 -> 26"
+same_data whole.vtu chained.vtu || fail "segments 22 -> 24 -> 26 differ from 22 -> 26"
 "$BIN/grow" -q s22.vtu --to-ga 26 -o t2.vtu --dt-scale 14.8 --threads 2
-cmp -s whole.vtu t2.vtu || fail "--threads 2 differs from --threads 1"
+same_data whole.vtu t2.vtu || fail "--threads 2 differs from --threads 1"
 expect_error 2 "max-substep-level" -- "$BIN/grow" s22.vtu --to-ga 26 -o x.vtu --max-substep-level 7
 exit 0
