@@ -15,7 +15,7 @@ FUZZ_FLAGS   := -std=c++20 -O1 -g -fno-omit-frame-pointer -Wall -Wextra -Wno-unk
 FUZZ_CPPFLAGS := -Ilib -Itests -isystem /usr/include/eigen3 -DFOLDKIT_VERSION='"$(VERSION)"'
 # The files the readers and the checks reach (the include closure of
 # tests/fuzz/*.cpp, plus the format files behind io/formats.hpp).
-FUZZ_LIB_SRC := lib/core/atomic_file.cpp lib/core/text_tokens.cpp \
+FUZZ_LIB_SRC := lib/core/atomic_file.cpp lib/core/text_tokens.cpp lib/core/provenance.cpp \
                 $(filter-out lib/io/state_io.cpp lib/io/pvd_collection.cpp lib/io/read_surface.cpp, \
                   $(wildcard lib/io/*.cpp)) \
                 lib/mesh/mesh.cpp lib/mesh/orientation.cpp lib/mesh/boundary.cpp \

@@ -13,7 +13,9 @@ if ! flock -n 9; then
   # The holder's watcher notices its make has ended within 0.2 s; a make
   # started right after the last one (make; make) waits for that release
   # instead of being refused.
-  if [ "$holder" = '?' ] || kill -0 "$holder" 2>/dev/null || ! flock -w 3 9; then
+  # (An unknown holder is a watcher between removing the owner file and
+  # exiting, or a locker that has not written it yet: wait for it too.)
+  if { [ "$holder" != '?' ] && kill -0 "$holder" 2>/dev/null; } || ! flock -w 3 9; then
     echo "busy: held by make pid $holder"
     exit 0
   fi
