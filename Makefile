@@ -84,8 +84,10 @@ $(BUILD)/lib/compare/mesh_compare.o: override CXXFLAGS += -Wno-restrict
 $(BUILD)/lib/measure/volume_fit.o: override CXXFLAGS += -Wno-maybe-uninitialized
 
 # Version stamp: $(BUILD)/version.txt is rewritten only when $(VERSION)
-# changes, and only provenance.o (which bakes it in) depends on it.
-$(shell mkdir -p $(BUILD) && [ "$$(cat $(BUILD)/version.txt 2>/dev/null)" = '$(VERSION)' ] || echo '$(VERSION)' > $(BUILD)/version.txt)
+# changes, and only provenance.o (which bakes it in) depends on it; the object
+# is removed then, because scripts/compile.sh skips an object newer than
+# every file of its .d (which cannot list version.txt).
+$(shell mkdir -p $(BUILD) && [ "$$(cat $(BUILD)/version.txt 2>/dev/null)" = '$(VERSION)' ] || { echo '$(VERSION)' > $(BUILD)/version.txt; rm -f $(BUILD)/lib/core/provenance.o; })
 $(BUILD)/lib/core/provenance.o: $(BUILD)/version.txt
 # The force passes, one object per instruction set, chosen at run time
 # (lib/model/force_passes.hpp, core/simd_path.hpp): each resets -march so
