@@ -113,8 +113,17 @@ int main(int argc, char** argv) {
   // default spinning made 2 threads 5-10 times slower than 1. libgomp reads
   // the variable before main(), hence the one re-execution (only when unset;
   // if exec fails the tool runs on with the default).
-  if (std::getenv("OMP_WAIT_POLICY") == nullptr && setenv("OMP_WAIT_POLICY", "passive", 1) == 0)
-    execv("/proc/self/exe", argv);
+  // The binary's own path, not /proc/self/exe: the kernel names a process
+  // after the file it executes, and "exe" in ps, top and /proc/PID/comm
+  // would hide which tool runs.
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr && setenv("OMP_WAIT_POLICY", "passive", 1) == 0) {
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n > 0) {
+      self[n] = '\0';
+      execv(self, argv);
+    }
+  }
   // A write beyond the file-size limit (ulimit -f) then fails with EFBIG,
   // which the writers report as an error naming the file, instead of
   // SIGXFSZ killing the tool with a core dump and no message.

@@ -33,4 +33,4 @@ i=${SLURM_ARRAY_TASK_ID:?not an array task: submit with sbatch}
 hi=${his[$i]}
 echo "paper-array: task $i: Hi $hi mm on $(hostname), ${SLURM_CPUS_PER_TASK:-1} CPUs" >&2
 exec make --no-print-directory -f pipelines/paper.mk BIN="$PWD/build/bin" \
-  THREADS="${SLURM_CPUS_PER_TASK:-1}" "$@" HI="$hi" measures
+  THREADS="${SLURM_CPUS_PER_TASK:-1}" PIPELINE_LOCK_NAME="Hi$hi" "$@" HI="$hi" measures

@@ -12,8 +12,8 @@ run() {  # run WORKDIR RESULTS [extra make args]
 }
 run w r1 >first.log 2>&1 &
 first=$!
-for _ in $(seq 200); do [ -s w/.lock.owner ] && break; sleep 0.05; done
-[ -s w/.lock.owner ] || { kill "$first" 2>/dev/null; fail "the first pipeline took no lock"; }
+for _ in $(seq 200); do [ -s w/.lock-all.owner ] && break; sleep 0.05; done
+[ -s w/.lock-all.owner ] || { kill "$first" 2>/dev/null; fail "the first pipeline took no lock"; }
 rc=0
 run w r2 >second.log 2>&1 || rc=$?
 cat second.log
@@ -24,6 +24,6 @@ grep -q "held by make pid $first\b\|held by make pid [0-9]" second.log || fail "
 wait "$first" || { cat first.log; fail "the first pipeline failed beside the refused one"; }
 [ -s r1/table.csv ] || fail "the first pipeline's table is missing"
 # Released with the first make: the same folder runs again (nothing to do).
-for _ in $(seq 50); do [ -e w/.lock.owner ] || break; sleep 0.1; done
+for _ in $(seq 50); do [ -e w/.lock-all.owner ] || break; sleep 0.1; done
 run w r1 >third.log 2>&1 || { cat third.log; fail "the folder stayed locked after the first pipeline"; }
 exit 0
