@@ -10,6 +10,10 @@ nlohmann::ordered_json parse_json(const std::string& text) {
     return nlohmann::ordered_json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw Error(std::string("not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // Not only syntax: a number beyond double's range (1E123783) throws
+    // out_of_range (found by fuzz_json).
+    throw Error(std::string("not valid JSON: ") + e.what());
   }
 }
 

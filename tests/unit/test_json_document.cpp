@@ -36,3 +36,15 @@ TEST(JsonDocument, ErrorsNameTheProblemAndTheFile) {
   std::remove(path.c_str());
   EXPECT_THROW(read_json(path), Error);  // missing file
 }
+
+// fuzz_json's finding: a number that overflows double threw nlohmann's
+// out_of_range instead of a foldkit Error.
+TEST(JsonDocument, NumberOverflowIsAnError) {
+  EXPECT_THROW(parse_json("[0.3754332861E123783]"), Error);
+  try {
+    parse_json("{\"a\": 1E400}");
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
+  }
+}
