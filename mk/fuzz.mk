@@ -9,8 +9,13 @@
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_CXX     ?= clang++
 FUZZ_SECONDS ?= 60
-FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all
-FUZZ_FLAGS   := -std=c++20 -O1 -g -fno-omit-frame-pointer -Wall -Wextra -Wno-unknown-pragmas \
+# The campaign (scripts/fuzz-campaign.sh) builds a second flavour with
+# FUZZ_SAN set to UBSan alone and FUZZ_OPT -O2 in its own FUZZ_BUILD: 3 to 13
+# times the executions per second, and its corpus is replayed through this
+# ASan+UBSan build afterwards (docs/design.md section 6).
+FUZZ_SAN     ?= -fsanitize=address,undefined -fno-sanitize-recover=all
+FUZZ_OPT     ?= -O1
+FUZZ_FLAGS   := -std=c++20 $(FUZZ_OPT) -g -fno-omit-frame-pointer -Wall -Wextra -Wno-unknown-pragmas \
                 -Wno-source-uses-openmp -MMD -MP $(FUZZ_SAN)
 FUZZ_CPPFLAGS := -Ilib -Itests -isystem /usr/include/eigen3 -DFOLDKIT_VERSION='"$(VERSION)"'
 # The files the readers and the checks reach (the include closure of
