@@ -8,6 +8,7 @@
 #include "core/format_number.hpp"
 #include "mesh/boundary.hpp"
 #include "model/growth_schedule.hpp"
+#include "model/node_step.hpp"
 #include "model/tet_stability.hpp"
 
 namespace foldkit {
@@ -156,18 +157,7 @@ double Simulation::move_nodes(double h, double* kinetic, Points& x_out, Points& 
   const double* mk = vmask_.rows() > 0 ? vmask_.data() : nullptr;
 #pragma omp parallel for schedule(static) reduction(max : vmax2) if (par)
   for (int i = 0; i < nv; ++i) {
-    const double V0 = vn0[i], inv_m = 1.0 / (rho * V0);
-    double s = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      const double v0 = vi[3 * i + c];
-      const double f = fp[3 * i + c] - gamma * V0 * v0;
-      double v = v0 + f * inv_m * dt;
-      if (mk) v *= mk[3 * i + c];
-      if (kep) kep[i] += 0.5 * rho * V0 * v0 * v;
-      vp[3 * i + c] = v;
-      xp[3 * i + c] = xi[3 * i + c] + v * dt;
-      s += v * v;
-    }
+    const double s = node_step<true>(i, xi, vi, fp, vn0[i], mk, rho, gamma, dt, xp, vp, kep);
     // NaN fails every comparison: keep it visible to the max.
     vmax2 = (s > vmax2 || s != s) ? (s != s ? INFINITY : s) : vmax2;
   }

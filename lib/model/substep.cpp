@@ -1,5 +1,7 @@
 #include "model/substep.hpp"
 
+#include "model/node_step.hpp"
+
 #include <cmath>
 
 namespace foldkit {
@@ -12,19 +14,12 @@ double step_displacement(const double* v, const double* f, const std::vector<dou
                          const double* mask, double rho, double gamma, double h) {
   const int nv = static_cast<int>(vn0.size());
   double vmax2 = 0.0;
-  // The same expressions, in the same order, as Simulation's step, so that
-  // a whole step predicted within the trigger moves exactly what was predicted.
+  // Simulation's step calls the same node_step, so that a whole step
+  // predicted within the trigger moves exactly what was predicted.
 #pragma omp parallel for schedule(static) reduction(max : vmax2) if (nv >= kParallelMinNodes)
   for (int i = 0; i < nv; ++i) {
-    const double V0 = vn0[i], inv_m = 1.0 / (rho * V0);
-    double s = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      const double v0 = v[3 * i + c];
-      const double fi = f[3 * i + c] - gamma * V0 * v0;
-      double vi = v0 + fi * inv_m * h;
-      if (mask) vi *= mask[3 * i + c];
-      s += vi * vi;
-    }
+    const double s =
+        node_step<false>(i, nullptr, v, f, vn0[i], mask, rho, gamma, h, nullptr, nullptr, nullptr);
     vmax2 = (s > vmax2 || s != s) ? (s != s ? INFINITY : s) : vmax2;
   }
   return std::sqrt(vmax2) * h;
