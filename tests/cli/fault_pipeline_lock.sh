@@ -3,13 +3,8 @@
 # stops at once with a clear message (pipelines/lock.mk) and leaves the
 # first one's run intact; once the first has finished, the folder is free.
 source "${BASH_SOURCE%/*}/helpers/common.sh"
-root=$(cd "${BASH_SOURCE%/*}/../.." && pwd)
-run() {  # run WORKDIR RESULTS [extra make args]
-  local w=$1 r=$2; shift 2
-  make --no-print-directory -C "$root" -f pipelines/demo.mk BIN="$BIN" W="$PWD/$w" R="$PWD/$r" \
-    GA="22 22.5 23" PICTURES="23" SPANGY_OPTS="--eigenpairs 120" \
-    PREP_OPTS="--surface-spacing 0.12 --interior-spacing 0.3" GROW_OPTS="--threads 1" "$@"
-}
+# run WORKDIR RESULTS: the small demo pipeline, pictures at GA 23 only.
+run() { demo_pipeline "$@" PICTURES=23; }
 run w r1 >first.log 2>&1 &
 first=$!
 for _ in $(seq 200); do [ -s w/.lock-all.owner ] && break; sleep 0.05; done

@@ -3,14 +3,7 @@
 # make has nothing to do, and that a run killed during grow and resumed ends
 # with the same bytes as an uninterrupted run.
 source "${BASH_SOURCE%/*}/helpers/common.sh"
-root=$(cd "${BASH_SOURCE%/*}/../.." && pwd)
-run() {  # run WORKDIR RESULTS [extra make args]
-  local w=$1 r=$2; shift 2
-  make --no-print-directory -C "$root" -f pipelines/demo.mk BIN="$BIN" W="$PWD/$w" R="$PWD/$r" \
-    GA="${GA_LIST:-22 22.5 23}" PICTURES="22 23" SPANGY_OPTS="--eigenpairs 120" \
-    PREP_OPTS="--surface-spacing 0.12 --interior-spacing 0.3" GROW_OPTS="--threads 1" "$@"
-}
-run w1 r1 > make1.log 2>&1 || { cat make1.log; fail "demo pipeline failed"; }
+demo_pipeline w1 r1 > make1.log 2>&1 || { cat make1.log; fail "demo pipeline failed"; }
 
 for f in w1/state-GA23.vtu w1/surface-GA23.vtu w1/gi-GA23.json w1/spangy-GA23.json \
          r1/table.csv r1/table.md r1/volume_fit.json r1/volume.png r1/surface-GA23.png; do
@@ -27,16 +20,16 @@ head -c 8 r1/volume.png | od -An -tx1 | grep -q "89 50 4e 47" || fail "volume.pn
 grep -q '"volume_fit"' r1/volume_fit.json || fail "volume_fit.json lacks volume_fit"
 
 # A second make does nothing (only the phony 'all' prints the table).
-run w1 r1 -n > again.txt 2>&1
+demo_pipeline w1 r1 -n > again.txt 2>&1
 if grep -E "$BIN/" again.txt; then fail "second make would run tools again"; fi
 
 # A longer GA list on a finished run builds just the new state and the
 # tables (with all targets secondary, make once skipped the missing files).
-GA_LIST="22 22.5 23 23.5" run w1 r1 > extend.log 2>&1 || { cat extend.log; fail "extended pipeline failed"; }
+demo_pipeline w1 r1 GA="22 22.5 23 23.5" > extend.log 2>&1 || { cat extend.log; fail "extended pipeline failed"; }
 [ -s w1/state-GA23.5.vtu ] || fail "a longer GA list did not grow the new state"
 grep -q "grow 22 -> 22.5" extend.log && fail "a longer GA list re-ran an existing segment"
 grep -q "^23.5\b\|,23.5," r1/table.csv || fail "table.csv lacks the new state"
-GA_LIST="22 22.5 23" run w1 r1 > shorten.log 2>&1 || { cat shorten.log; fail "make back to the short list failed"; }
+demo_pipeline w1 r1 > shorten.log 2>&1 || { cat shorten.log; fail "make back to the short list failed"; }
 
 # Interrupted during grow, then resumed: same final bytes.
 # The tiny grow lasts a fraction of a second, so the kill can miss it on a
@@ -58,7 +51,7 @@ grow_of() {  # grow_of PID: pid of a grow below PID writing w2's first segment
 killed=0
 for try in 1 2 3 4 5; do
   rm -rf w2 r2
-  run w2 r2 > make2.log 2>&1 &
+  demo_pipeline w2 r2 > make2.log 2>&1 &
   pid=$!
   gpid=
   for _ in $(seq 1 400); do gpid=$(grow_of $pid) && break; sleep 0.02; done
@@ -67,7 +60,7 @@ for try in 1 2 3 4 5; do
 done
 [ $killed -eq 1 ] || fail "could not interrupt the pipeline during grow in 5 tries"
 [ -e w2/state-GA22.5.vtu ] && fail "a half-written state survived the kill"
-run w2 r2 > make3.log 2>&1 || { cat make3.log; fail "resumed pipeline failed"; }
+demo_pipeline w2 r2 > make3.log 2>&1 || { cat make3.log; fail "resumed pipeline failed"; }
 for f in state-GA23.vtu surface-GA23.vtu gi-GA23.json; do
   same_data w1/$f w2/$f || fail "$f differs between the interrupted and the continuous run"
 done

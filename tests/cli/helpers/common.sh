@@ -60,3 +60,16 @@ print(json.dumps(d))' "$1" ;;
   esac
 }
 same_data() { cmp -s <(strip_provenance "$1") <(strip_provenance "$2"); }
+
+# demo_pipeline W R [make args...]: the demo pipeline (pipelines/demo.mk) of
+# this checkout on a small mesh, work folder ./W, results ./R: GA 22 22.5 23,
+# pictures at 22 and 23, 120 eigenpairs, grow on one thread. The make args
+# follow these, and on make's command line the last assignment of a variable
+# wins: demo_pipeline w r PICTURES=23 draws GA 23 only.
+REPO_ROOT=$(cd "${BASH_SOURCE[0]%/*}/../../.." && pwd)
+demo_pipeline() {
+  local w=$1 r=$2; shift 2
+  make --no-print-directory -C "$REPO_ROOT" -f pipelines/demo.mk BIN="$BIN" W="$PWD/$w" R="$PWD/$r" \
+    GA="22 22.5 23" PICTURES="22 23" SPANGY_OPTS="--eigenpairs 120" \
+    PREP_OPTS="--surface-spacing 0.12 --interior-spacing 0.3" GROW_OPTS="--threads 1" "$@"
+}
