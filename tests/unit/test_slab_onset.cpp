@@ -7,6 +7,7 @@
 
 #include "model/slab_onset.hpp"
 #include "model/slab_scene.hpp"
+#include "support/slab_fixture.hpp"
 
 using namespace foldkit;
 
@@ -21,17 +22,8 @@ TEST(SlabOnset, IncreasingRootBracketsAndConverges) {
 }
 
 TEST(SlabOnset, ModeDecaysBelowAndGrowsAboveOnset) {
-  SlabSceneParams sp;
-  sp.nx = 4;
-  sp.ny = 1;
-  sp.spacing = 0.356 / 2 / 4;
-  sp.nz = 5;
-  sp.amplitude = 0;
+  SlabSceneParams sp = test_sharp_film_slab(4, 5, 0.356 / 2 / 4, 1, 0.04);
   sp.growth_normal_axis = 1;
-  sp.film_layers = 1;
-  sp.film_thickness = 0.04;
-  sp.sharp_film = true;
-  sp.mirror_cells = true;
   const State s = slab_scene(sp);
   ModelParams p;
   p.mu_grey = 1;

@@ -9,23 +9,15 @@
 #include "mesh/boundary.hpp"
 #include "model/slab_scene.hpp"
 #include "model/wrinkle_analysis.hpp"
+#include "support/slab_fixture.hpp"
 
 using namespace foldkit;
 
 namespace {
 SlabSceneParams small() {
-  SlabSceneParams p;
-  p.nx = 7;
-  p.ny = 2;
-  p.nz = 5;
-  p.spacing = 0.1;
-  p.amplitude = 0.01;
+  SlabSceneParams p = test_slab_box(7, 2, 5, 0.1, 0.01);
   p.seed = 42;
   return p;
-}
-double vol(const State& s, int t) {
-  return tet_volume(s.X.row(s.tets(t, 0)).transpose(), s.X.row(s.tets(t, 1)).transpose(),
-                    s.X.row(s.tets(t, 2)).transpose(), s.X.row(s.tets(t, 3)).transpose());
 }
 }  // namespace
 
@@ -36,7 +28,7 @@ TEST(SlabScene, CountsAndPositiveConformingTets) {
   EXPECT_EQ(s.tets.rows(), 6 * 7 * 2 * 5);
   double total = 0;
   for (int t = 0; t < s.tets.rows(); ++t) {
-    const double v = vol(s, t);
+    const double v = test_reference_tet_volume(s, t);
     ASSERT_GT(v, 0) << "tet " << t;
     total += v;
   }
@@ -49,7 +41,7 @@ TEST(SlabScene, CountsAndPositiveConformingTets) {
   flat.amplitude = 0;
   const State f = slab_scene(flat);
   double vf = 0;
-  for (int t = 0; t < f.tets.rows(); ++t) vf += vol(f, t);
+  for (int t = 0; t < f.tets.rows(); ++t) vf += test_reference_tet_volume(f, t);
   EXPECT_NEAR(vf, 0.7 * 0.2 * 0.5, 1e-12);
   EXPECT_NEAR(total, vf, 0.7 * 0.2 * p.amplitude);
 }
@@ -108,12 +100,7 @@ TEST(SlabScene, RejectsBadParameters) {
 
 // A prescribed cosine displacement of the top: w = A cos(n pi X / L) + c.
 TEST(WrinkleMeasure, CosineProfile) {
-  SlabSceneParams p;
-  p.nx = 64;
-  p.ny = 1;
-  p.nz = 4;
-  p.spacing = 0.05;
-  p.amplitude = 0;
+  const SlabSceneParams p = test_slab_box(64, 1, 4, 0.05);
   State s = slab_scene(p);
   const double L = p.nx * p.spacing, A = 0.01, c = 0.003;
   const int n = 9;
@@ -145,12 +132,7 @@ TEST(WrinkleMeasure, CosineProfile) {
 }
 
 TEST(WrinkleMeasure, TurningAngleOfAKink) {
-  SlabSceneParams p;
-  p.nx = 4;
-  p.ny = 1;
-  p.nz = 1;
-  p.spacing = 1;
-  p.amplitude = 0;
+  const SlabSceneParams p = test_slab_box(4, 1, 1, 1);
   State s = slab_scene(p);
   // Top node at x = 2 pushed down by 1: segments at -45 and +45 degrees.
   for (int j = 0; j <= 1; ++j) s.x(slab_node(p, 2, j, 1), 2) -= 1;
@@ -158,16 +140,7 @@ TEST(WrinkleMeasure, TurningAngleOfAKink) {
 }
 
 TEST(SlabScene, GradedSharpFilmAndMirrorCells) {
-  SlabSceneParams p;
-  p.nx = 4;
-  p.ny = 1;
-  p.nz = 5;
-  p.spacing = 0.1;
-  p.amplitude = 0;
-  p.film_layers = 4;
-  p.film_thickness = 0.2;
-  p.sharp_film = true;
-  p.mirror_cells = true;
+  SlabSceneParams p = test_sharp_film_slab(4, 5, 0.1, 4, 0.2);
   // Substrate 0.3 in ceil(0.3 / 0.1) = 3 layers, film 0.2 in 4 layers of 0.05.
   const std::vector<double> lv = slab_levels(p);
   const std::vector<double> want = {0, 0.1, 0.2, 0.3, 0.35, 0.4, 0.45, 0.5};
@@ -178,9 +151,7 @@ TEST(SlabScene, GradedSharpFilmAndMirrorCells) {
   EXPECT_NEAR(s.mesh_spacing, 0.05, 1e-15);
   double vol = 0, film = 0;
   for (int t = 0; t < s.tets.rows(); ++t) {
-    const double v =
-        tet_volume(s.X.row(s.tets(t, 0)).transpose(), s.X.row(s.tets(t, 1)).transpose(),
-                   s.X.row(s.tets(t, 2)).transpose(), s.X.row(s.tets(t, 3)).transpose());
+    const double v = test_reference_tet_volume(s, t);
     ASSERT_GT(v, 0) << "tet " << t;
     vol += v;
     film += v * s.growth_mask[t];

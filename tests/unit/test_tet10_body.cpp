@@ -14,6 +14,7 @@
 #include "model/slab_scene.hpp"
 #include "model/tet10_body.hpp"
 #include "model/tet_mechanics.hpp"
+#include "support/slab_fixture.hpp"
 
 using namespace foldkit;
 
@@ -27,14 +28,8 @@ struct Box {
   ModelParams p;
 };
 Box box(int nx, int ny, int nz, double a, double alpha = 0.0) {
-  SlabSceneParams sp;
-  sp.nx = nx;
-  sp.ny = ny;
-  sp.nz = nz;
-  sp.spacing = a;
-  sp.amplitude = 0;
   Box b;
-  b.s = slab_scene(sp);
+  b.s = slab_scene(test_slab_box(nx, ny, nz, a));
   b.m = tet10_mesh(b.s.X, b.s.tets);
   b.p.mu_grey = b.p.mu_white = 1.0;
   b.p.bulk = 5.0;
