@@ -5,7 +5,4 @@
 // that validates.
 #include "fuzz/fuzz_gifti_payload.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  foldkit::fuzz::fuzz_gifti(data, size);
-  return 0;
-}
+FOLDKIT_FUZZ_GIFTI_TARGET()

@@ -15,12 +15,4 @@ std::string encode(const std::string& raw) {
 }
 }  // namespace
 
-extern "C" std::size_t LLVMFuzzerCustomMutator(std::uint8_t* data, std::size_t size,
-                                               std::size_t max, unsigned int seed) {
-  return foldkit::fuzz::mutate_gifti(data, size, max, seed, decode, encode);
-}
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  foldkit::fuzz::fuzz_gifti(data, size);
-  return 0;
-}
+FOLDKIT_FUZZ_GIFTI_CODEC_TARGET(decode, encode)

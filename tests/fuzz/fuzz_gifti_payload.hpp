@@ -1,5 +1,6 @@
 // The shared part of the GIFTI targets (fuzz_gifti_ascii, _base64, _gzip):
-// the reader's invariant, and a custom mutator that, half of the time,
+// the reader's invariant, their entry points (the macros at the end), and a
+// custom mutator that, half of the time,
 // decodes the text of one <Data> element with `decode`, mutates the decoded
 // bytes and encodes them back with `encode` (so the binary values and the
 // compressed stream's contents get fuzzed, not only the base64 alphabet).
@@ -51,3 +52,21 @@ std::size_t mutate_gifti(std::uint8_t* data, std::size_t size, std::size_t max, 
 }
 
 }  // namespace foldkit::fuzz
+
+// The entry points of a GIFTI target, defined by these macros because
+// libFuzzer finds them by their extern "C" names in the target's own file.
+// FOLDKIT_FUZZ_GIFTI_TARGET(): the test of one input (fuzz_gifti).
+#define FOLDKIT_FUZZ_GIFTI_TARGET()                                                   \
+  extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
+    foldkit::fuzz::fuzz_gifti(data, size);                                            \
+    return 0;                                                                         \
+  }
+// FOLDKIT_FUZZ_GIFTI_CODEC_TARGET(decode, encode): the same for arrays whose
+// <Data> text is encoded, plus the custom mutator that mutates the decoded
+// values (mutate_gifti; decode and encode: std::string(const std::string&)).
+#define FOLDKIT_FUZZ_GIFTI_CODEC_TARGET(decode, encode)                                \
+  extern "C" std::size_t LLVMFuzzerCustomMutator(std::uint8_t* data, std::size_t size, \
+                                                 std::size_t max, unsigned int seed) { \
+    return foldkit::fuzz::mutate_gifti(data, size, max, seed, decode, encode);         \
+  }                                                                                    \
+  FOLDKIT_FUZZ_GIFTI_TARGET()

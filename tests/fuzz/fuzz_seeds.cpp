@@ -39,6 +39,16 @@ std::string written(const MeshFormat& f, const Mesh& m) {
   return os.str();
 }
 
+// The seeds of a volume-mesh target (vtu, vtk) whose files end in
+// .<target>: `tets` and `sphere` by our writer f, and `ascii`, a file in
+// the ASCII encoding that no foldkit writer produces.
+void put_mesh_seeds(const std::string& target, const MeshFormat& f, const Mesh& tets,
+                    const Mesh& sphere, const std::string& ascii) {
+  put(target, "tets." + target, written(f, tets));
+  put(target, "sphere." + target, written(f, sphere));
+  put(target, "ascii." + target, ascii);
+}
+
 Mesh octahedron_tets() {
   Mesh m;
   m.points.resize(6, 3);
@@ -169,9 +179,8 @@ int main(int argc, char** argv) {
   root = argv[1];
   try {
     const Mesh tets = octahedron_tets(), s0 = sphere(0), s1 = sphere(1);
-    put("vtu", "tets.vtu", written(vtu_format(), tets));
-    put("vtu", "sphere.vtu", written(vtu_format(), s0));
-    put("vtu", "ascii.vtu",
+    put_mesh_seeds(
+        "vtu", vtu_format(), tets, s0,
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
         "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
         "<Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">\n<PointData>\n<DataArray "
@@ -182,13 +191,11 @@ int main(int argc, char** argv) {
         "Name=\"offsets\" format=\"ascii\">4</DataArray>\n<DataArray type=\"UInt8\" "
         "Name=\"types\" format=\"ascii\">10</DataArray>\n</Cells>\n</Piece>\n"
         "</UnstructuredGrid>\n</VTKFile>\n");
-    put("vtk", "tets.vtk", written(vtk_format(), tets));
-    put("vtk", "sphere.vtk", written(vtk_format(), s0));
-    put("vtk", "ascii.vtk",
-        "# vtk DataFile Version 3.0\nfuzz\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
-        "0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 4 16\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"
-        "POINT_DATA 4\nSCALARS k float 1\nLOOKUP_TABLE default\n1 2 3 4\n"
-        "CELL_DATA 4\nFIELD f 1\nid 1 4 int\n0 1 2 3\n");
+    put_mesh_seeds("vtk", vtk_format(), tets, s0,
+                   "# vtk DataFile Version 3.0\nfuzz\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+                   "0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 4 16\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"
+                   "POINT_DATA 4\nSCALARS k float 1\nLOOKUP_TABLE default\n1 2 3 4\n"
+                   "CELL_DATA 4\nFIELD f 1\nid 1 4 int\n0 1 2 3\n");
     put("gifti_base64", "sphere.gii", written(gifti_format(), s0));
     put("gifti_base64", "sphere.surf.gii", written(gifti_surface_format(), s1));
     put("gifti_base64", "sphere.shape.gii", written(gifti_shape_format(), s0));
