@@ -17,6 +17,7 @@
 #include "mesh/segment_segment_distance.hpp"
 #include "mesh/spatial_hash.hpp"
 #include "model/contact.hpp"
+#include "support/contact_sheets.hpp"
 
 namespace {
 // A plain loop: Eigen's vectorised abs/max reductions trip a false
@@ -35,61 +36,6 @@ namespace {
 
 Vector3d row3(const Points& x, int i) {
   return x.row(i).transpose();
-}
-
-// nx x ny vertex grid of spacing h at height z, origin (x0, y0); triangles
-// face +z if up, else -z. Vertex ids start at first.
-void add_grid(std::vector<Vector3d>& pts, std::vector<std::array<int, 3>>& tris, int nx, int ny,
-              double h, double x0, double y0, double z, bool up) {
-  const int first = static_cast<int>(pts.size());
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) pts.emplace_back(x0 + i * h, y0 + j * h, z);
-  auto id = [&](int i, int j) { return first + j * nx + i; };
-  for (int j = 0; j + 1 < ny; ++j)
-    for (int i = 0; i + 1 < nx; ++i) {
-      std::array<int, 3> t1 = {id(i, j), id(i + 1, j), id(i + 1, j + 1)};
-      std::array<int, 3> t2 = {id(i, j), id(i + 1, j + 1), id(i, j + 1)};
-      if (!up) {
-        std::swap(t1[1], t1[2]);
-        std::swap(t2[1], t2[2]);
-      }
-      tris.push_back(t1);
-      tris.push_back(t2);
-    }
-}
-
-Points to_points(const std::vector<Vector3d>& p) {
-  Points x(static_cast<Eigen::Index>(p.size()), 3);
-  for (std::size_t i = 0; i < p.size(); ++i) x.row(static_cast<Eigen::Index>(i)) = p[i].transpose();
-  return x;
-}
-
-Tris to_tris(const std::vector<std::array<int, 3>>& t) {
-  Tris f(static_cast<Eigen::Index>(t.size()), 3);
-  for (std::size_t i = 0; i < t.size(); ++i)
-    for (int k = 0; k < 3; ++k) f(static_cast<Eigen::Index>(i), k) = t[i][k];
-  return f;
-}
-
-// Two bumpy grids facing each other, gap about 0.15 a: many active pairs.
-struct TwoSheets {
-  Points x;
-  Tris faces;
-  double a = 0.02;
-};
-
-TwoSheets two_sheets(int n, unsigned seed) {
-  TwoSheets s;
-  std::vector<Vector3d> pts;
-  std::vector<std::array<int, 3>> tris;
-  add_grid(pts, tris, n, n, s.a, 0, 0, 0, true);
-  add_grid(pts, tris, n, n, s.a, 0.37 * s.a, 0.21 * s.a, 0.15 * s.a, false);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-0.05, 0.05);
-  for (auto& p : pts) p += s.a * Vector3d(u(rng), u(rng), u(rng));
-  s.x = to_points(pts);
-  s.faces = to_tris(tris);
-  return s;
 }
 
 }  // namespace
@@ -727,20 +673,13 @@ TEST(Contact, LightNodeIntegratedExplicitlyStaysBounded) {
 }
 
 TEST(Contact, RestDataAndMassScaledForcesAreSameBytesForAnyThreadCountAndRestart) {
-  TwoSheets s = two_sheets(60, 5);
+  const MassedSheets s = massed_sheets(60, 5);
   Points y = s.x;
   y.col(2).array() -= 0.02 * s.a;  // pressed 0.1 hc into the rest gaps
-  std::vector<double> mass(static_cast<std::size_t>(s.x.rows()));
-  for (std::size_t i = 0; i < mass.size(); ++i)
-    mass[i] = 0.01 * s.a * s.a * s.a * (0.002 + 0.5 * static_cast<double>(i % 7) / 7.0);
-  const double m_ref = 0.5 * 0.01 * s.a * s.a * s.a;
   auto run = [&](int threads, const Points& anchor) {
-    omp_set_num_threads(threads);
-    Contact c(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, s.x);
-    c.rebuild(anchor);
-    Points F = Points::Constant(s.x.rows(), 3, 0.125);
-    c.add_forces(y, F, mass, m_ref);
-    return std::make_pair(c.rest_gaps(), F);
+    return massed_sheet_forces(s, y, threads, anchor, [](const Contact& c, const Points& F) {
+      return std::make_pair(c.rest_gaps(), F);
+    });
   };
   const auto [g1, F1] = run(1, s.x);
   const auto [g2, F2] = run(2, s.x);
@@ -752,9 +691,9 @@ TEST(Contact, RestDataAndMassScaledForcesAreSameBytesForAnyThreadCountAndRestart
   EXPECT_FALSE(all_zero(F1 - Points::Constant(s.x.rows(), 3, 0.125)));
   // A restart rebuilds at the stored anchor and recomputes the rest data from
   // the reference: same bytes.
-  Contact first(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, s.x);
+  Contact first = sheet_contact(s);
   first.rebuild(s.x);
-  Contact restarted(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, s.x);
+  Contact restarted = sheet_contact(s);
   restarted.rebuild(first.anchor());
   EXPECT_EQ(first.rest_gaps(), restarted.rest_gaps());
 }
@@ -949,20 +888,13 @@ TEST(Contact, CrossingRidgesPushedTogetherStopAtTheEdgePair) {
 }
 
 TEST(Contact, EdgePairForcesAreSameBytesForAnyThreadCountAndRestart) {
-  TwoSheets s = two_sheets(60, 9);
+  const MassedSheets s = massed_sheets(60, 9);
   Points y = s.x;
   y.col(2).array() *= 0.4;  // gap 0.06 a = 0.3 hc: edge pairs loaded
-  std::vector<double> mass(static_cast<std::size_t>(s.x.rows()));
-  for (std::size_t i = 0; i < mass.size(); ++i)
-    mass[i] = 0.01 * s.a * s.a * s.a * (0.002 + 0.5 * static_cast<double>(i % 7) / 7.0);
-  const double m_ref = 0.5 * 0.01 * s.a * s.a * s.a;
   auto run = [&](int threads, const Points& anchor) {
-    omp_set_num_threads(threads);
-    Contact c(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, s.x);
-    c.rebuild(anchor);
-    Points F = Points::Constant(s.x.rows(), 3, 0.125);
-    c.add_forces(y, F, mass, m_ref);
-    return std::make_tuple(c.edge_pair_first(), c.edge_pair_second(), F, c.loaded_edge_pairs(y));
+    return massed_sheet_forces(s, y, threads, anchor, [&y](const Contact& c, const Points& F) {
+      return std::make_tuple(c.edge_pair_first(), c.edge_pair_second(), F, c.loaded_edge_pairs(y));
+    });
   };
   const auto [a1, b1, F1, n1] = run(1, s.x);
   const auto [a2, b2, F2, n2] = run(2, s.x);
