@@ -4,28 +4,6 @@
 # refusals (N at or above the vertex count, --eigen-in, a bad value).
 source "${BASH_SOURCE%/*}/helpers/common.sh"
 
-# uv_sphere NLAT NLON RADIUS XSCALE > file.off (x stretched: a prolate
-# spheroid, whose small lambda_1 A needs fewer eigenpairs than a sphere's)
-uv_sphere() {
-  awk -v nlat="$1" -v nlon="$2" -v R="$3" -v sx="$4" 'BEGIN {
-    pi = atan2(0, -1); nv = (nlat - 1) * nlon + 2; nf = 2 * nlon * (nlat - 1)
-    print "OFF"; print nv, nf, 0
-    printf "%.17g %.17g %.17g\n", 0, 0, R * sx
-    for (i = 1; i < nlat; i++) for (j = 0; j < nlon; j++) {
-      t = pi * i / nlat; p = 2 * pi * j / nlon + 0.3 * i
-      printf "%.17g %.17g %.17g\n", R * sin(t) * cos(p), R * sin(t) * sin(p), R * sx * cos(t)
-    }
-    printf "%.17g %.17g %.17g\n", 0, 0, -R * sx
-    s = nv - 1
-    for (j = 0; j < nlon; j++) print 3, 0, 1 + j, 1 + (j + 1) % nlon
-    for (i = 1; i < nlat - 1; i++) for (j = 0; j < nlon; j++) {
-      a = 1 + (i - 1) * nlon + j; b = 1 + (i - 1) * nlon + (j + 1) % nlon
-      c = a + nlon; d = b + nlon
-      print 3, a, c, d; print 3, a, d, b
-    }
-    for (j = 0; j < nlon; j++) print 3, s, 1 + (nlat - 2) * nlon + (j + 1) % nlon, 1 + (nlat - 2) * nlon + j
-  }'
-}
 uv_sphere 12 16 10 1 > small.off  # 178 vertices: every P1 eigenvalue lies below 2048 lambda_1
 expect_error 1 "small.off: --eigenpairs band6 needs N = 179 eigenpairs \(band 6 up to 2048 lambda_1\), which must be below the vertex count 178" -- \
   "$BIN/spangy" small.off --eigenpairs band6 -q

@@ -1,29 +1,9 @@
 #!/usr/bin/env bash
-# spangy on a UV sphere (OFF written here): JSON keys, eigenpair file round
-# trip, --threads independence, vertex output readable by meshio.
+# spangy on a UV sphere (OFF from uv_sphere, helpers/common.sh): JSON keys,
+# eigenpair file round trip, --threads independence, vertex output readable
+# by meshio.
 source "${BASH_SOURCE%/*}/helpers/common.sh"
 
-# uv_sphere NLAT NLON RADIUS > file.off
-uv_sphere() {
-  awk -v nlat="$1" -v nlon="$2" -v R="$3" 'BEGIN {
-    pi = atan2(0, -1); nv = (nlat - 1) * nlon + 2; nf = 2 * nlon * (nlat - 1)
-    print "OFF"; print nv, nf, 0
-    printf "%.17g %.17g %.17g\n", 0, 0, R
-    for (i = 1; i < nlat; i++) for (j = 0; j < nlon; j++) {
-      t = pi * i / nlat; p = 2 * pi * j / nlon + 0.3 * i
-      printf "%.17g %.17g %.17g\n", R * sin(t) * cos(p), R * sin(t) * sin(p), R * cos(t)
-    }
-    printf "%.17g %.17g %.17g\n", 0, 0, -R
-    s = nv - 1
-    for (j = 0; j < nlon; j++) print 3, 0, 1 + j, 1 + (j + 1) % nlon
-    for (i = 1; i < nlat - 1; i++) for (j = 0; j < nlon; j++) {
-      a = 1 + (i - 1) * nlon + j; b = 1 + (i - 1) * nlon + (j + 1) % nlon
-      c = a + nlon; d = b + nlon
-      print 3, a, c, d; print 3, a, d, b
-    }
-    for (j = 0; j < nlon; j++) print 3, s, 1 + (nlat - 2) * nlon + (j + 1) % nlon, 1 + (nlat - 2) * nlon + j
-  }'
-}
 uv_sphere 16 24 10 > sphere.off
 
 "$BIN/spangy" sphere.off --eigenpairs 150 -o a.json --eigen-out eig.bin --vertex-out v.vtu -q

@@ -73,3 +73,29 @@ demo_pipeline() {
     GA="22 22.5 23" PICTURES="22 23" SPANGY_OPTS="--eigenpairs 120" \
     PREP_OPTS="--surface-spacing 0.12 --interior-spacing 0.3" GROW_OPTS="--threads 1" "$@"
 }
+
+# uv_sphere NLAT NLON RADIUS [XSCALE] > file.off: a closed UV sphere of
+# NLAT latitude bands and NLON longitudes ((NLAT - 1) NLON + 2 vertices,
+# each ring turned 0.3 rad from the last), poles on the z axis; z scaled by
+# XSCALE (default 1; above 1 a prolate spheroid, whose small lambda_1 A needs
+# fewer eigenpairs than a sphere's). Outward triangles, %.17g coordinates.
+uv_sphere() {
+  awk -v nlat="$1" -v nlon="$2" -v R="$3" -v sx="${4:-1}" 'BEGIN {
+    pi = atan2(0, -1); nv = (nlat - 1) * nlon + 2; nf = 2 * nlon * (nlat - 1)
+    print "OFF"; print nv, nf, 0
+    printf "%.17g %.17g %.17g\n", 0, 0, R * sx
+    for (i = 1; i < nlat; i++) for (j = 0; j < nlon; j++) {
+      t = pi * i / nlat; p = 2 * pi * j / nlon + 0.3 * i
+      printf "%.17g %.17g %.17g\n", R * sin(t) * cos(p), R * sin(t) * sin(p), R * sx * cos(t)
+    }
+    printf "%.17g %.17g %.17g\n", 0, 0, -R * sx
+    s = nv - 1
+    for (j = 0; j < nlon; j++) print 3, 0, 1 + j, 1 + (j + 1) % nlon
+    for (i = 1; i < nlat - 1; i++) for (j = 0; j < nlon; j++) {
+      a = 1 + (i - 1) * nlon + j; b = 1 + (i - 1) * nlon + (j + 1) % nlon
+      c = a + nlon; d = b + nlon
+      print 3, a, c, d; print 3, a, d, b
+    }
+    for (j = 0; j < nlon; j++) print 3, s, 1 + (nlat - 2) * nlon + (j + 1) % nlon, 1 + (nlat - 2) * nlon + j
+  }'
+}
