@@ -60,3 +60,42 @@ print(json.dumps(d))' "$1" ;;
   esac
 }
 same_data() { cmp -s <(strip_provenance "$1") <(strip_provenance "$2"); }
+
+# demo_pipeline W R [make args...]: the demo pipeline (pipelines/demo.mk) of
+# this checkout on a small mesh, work folder ./W, results ./R: GA 22 22.5 23,
+# pictures at 22 and 23, 120 eigenpairs, grow on one thread. The make args
+# follow these, and on make's command line the last assignment of a variable
+# wins: demo_pipeline w r PICTURES=23 draws GA 23 only.
+REPO_ROOT=$(cd "${BASH_SOURCE[0]%/*}/../../.." && pwd)
+demo_pipeline() {
+  local w=$1 r=$2; shift 2
+  make --no-print-directory -C "$REPO_ROOT" -f pipelines/demo.mk BIN="$BIN" W="$PWD/$w" R="$PWD/$r" \
+    GA="22 22.5 23" PICTURES="22 23" SPANGY_OPTS="--eigenpairs 120" \
+    PREP_OPTS="--surface-spacing 0.12 --interior-spacing 0.3" GROW_OPTS="--threads 1" "$@"
+}
+
+# uv_sphere NLAT NLON RADIUS [XSCALE] > file.off: a closed UV sphere of
+# NLAT latitude bands and NLON longitudes ((NLAT - 1) NLON + 2 vertices,
+# each ring turned 0.3 rad from the last), poles on the z axis; z scaled by
+# XSCALE (default 1; above 1 a prolate spheroid, whose small lambda_1 A needs
+# fewer eigenpairs than a sphere's). Outward triangles, %.17g coordinates.
+uv_sphere() {
+  awk -v nlat="$1" -v nlon="$2" -v R="$3" -v sx="${4:-1}" 'BEGIN {
+    pi = atan2(0, -1); nv = (nlat - 1) * nlon + 2; nf = 2 * nlon * (nlat - 1)
+    print "OFF"; print nv, nf, 0
+    printf "%.17g %.17g %.17g\n", 0, 0, R * sx
+    for (i = 1; i < nlat; i++) for (j = 0; j < nlon; j++) {
+      t = pi * i / nlat; p = 2 * pi * j / nlon + 0.3 * i
+      printf "%.17g %.17g %.17g\n", R * sin(t) * cos(p), R * sin(t) * sin(p), R * sx * cos(t)
+    }
+    printf "%.17g %.17g %.17g\n", 0, 0, -R * sx
+    s = nv - 1
+    for (j = 0; j < nlon; j++) print 3, 0, 1 + j, 1 + (j + 1) % nlon
+    for (i = 1; i < nlat - 1; i++) for (j = 0; j < nlon; j++) {
+      a = 1 + (i - 1) * nlon + j; b = 1 + (i - 1) * nlon + (j + 1) % nlon
+      c = a + nlon; d = b + nlon
+      print 3, a, c, d; print 3, a, d, b
+    }
+    for (j = 0; j < nlon; j++) print 3, s, 1 + (nlat - 2) * nlon + (j + 1) % nlon, 1 + (nlat - 2) * nlon + j
+  }'
+}
