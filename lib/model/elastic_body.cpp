@@ -50,7 +50,8 @@ ElasticBody::ElasticBody(const Points& X, const Tets& tets, const Points& normal
   jn_.resize(nv_);
   vn0_.resize(nv_);
   pn_.resize(nv_);
-  slots_.resize(12 * ntp_);
+  x4_.resize(4 * nv_);
+  slots_.resize(kForceSlot * ntp_);
 }
 
 namespace {
@@ -70,6 +71,7 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
   f.resize(nv_, 3);
   ForcePass c;
   c.x = x.data();
+  c.x4 = x4_.data();
   c.nodes = nodes_.data();
   c.nt = static_cast<int>(nt_);
   c.nv = static_cast<int>(nv_);

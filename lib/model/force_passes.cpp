@@ -46,13 +46,9 @@ void irregular_tet_forces(const ForcePass& c, int e, int l, double& wdev_l) {
   cofA.col(1) = A.col(2).cross(A.col(0));
   cofA.col(2) = A.col(0).cross(A.col(1));
   const Eigen::Matrix3d D = c.vv[2 * e + 1] * (P * M.transpose()) + (pbar / 6.0) * cofA;
-  double* o = c.out + 12 * e;
-  for (int r = 0; r < 3; ++r) {
-    o[r] = D(r, 0) + D(r, 1) + D(r, 2);
-    o[3 + r] = -D(r, 0);
-    o[6 + r] = -D(r, 1);
-    o[9 + r] = -D(r, 2);
-  }
+  double* o = c.out + kForceSlot * e;
+  for (int cc = 0; cc < 3; ++cc)
+    for (int r = 0; r < 3; ++r) o[3 * cc + r] = D(r, cc);
   wdev_l = c.vv[2 * e + 1] * W;
 }
 

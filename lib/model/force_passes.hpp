@@ -1,4 +1,4 @@
-// The six passes of ElasticBody::forces() (elastic_body.hpp) over one set of
+// The seven passes of ElasticBody::forces() (elastic_body.hpp) over one set of
 // arrays, compiled three times for three instruction sets (docs/design.md
 // section 8.1): force_passes_scalar.cpp (x86-64 baseline, not vectorised),
 // force_passes_avx2.cpp (AVX2 + FMA, 4 tets per vector) and
@@ -19,11 +19,17 @@ namespace foldkit {
 
 constexpr int kForceBlock = 8;     // tets per block of the per-block reference rows
 constexpr int kForceRefRows = 10;  // rows of kForceBlock doubles per block
+// Doubles per tet of the corner-force slots: D = dE/dA (3 x 3, by columns);
+// the corner forces are -D(:, c) at node c + 1 and the row sums at node 0,
+// formed by the gather (docs/design.md section 8.1: 72 bytes per tet
+// written and read back instead of 96).
+constexpr int kForceSlot = 9;
 
 // The arrays and constants of one forces() call. Shapes: #V nodes, #T tets,
 // #Tp = #T rounded up to whole blocks (padding tets copy the last tet).
 struct ForcePass {
   const double* x;   // #V x 3 positions, row-major, model units
+  double* x4;        // #V x 4 scratch: the positions padded (x, y, z, 0)
   const int* nodes;  // #Tp x 4 node indices
   int nt, nv, nb;    // #T, #V, #Tp / kForceBlock
   bool iso, want_e;
@@ -37,12 +43,12 @@ struct ForcePass {
   // outputs: vv #Tp x 2 (current volume, grown reference volume), gm, q,
   // energy #Tp; jn, vn0, pn #V
   double *vv, *gm, *q, *energy, *jn, *vn0, *pn;
-  double* out;  // #Tp x 12 corner forces
+  double* out;  // #Tp x kForceSlot: D(r, c) at [kForceSlot e + 3 c + r]
   double* f;    // #V x 3 forces, row-major
 };
 
-// All six passes (one OpenMP region when parallel, else serial); returns the
-// number of tets with det(A) <= 0.
+// All seven passes (pass 0 pads the positions; one OpenMP region when parallel, else serial);
+// returns the number of tets with det(A) <= 0.
 long run_force_passes(const ForcePass& c, bool parallel, SimdPath path);
 
 // The passes on one instruction set (call only on a CPU that supports it).

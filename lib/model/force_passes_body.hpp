@@ -31,7 +31,7 @@ static_assert(kBlock % kSub == 0);
 // Loop iterations (tets or nodes) per chunk handed to a thread. Dynamic
 // chunks, not static halves: on a shared machine a thread that loses its
 // core for a time slice would otherwise hold the other at every one of the
-// six barriers; with chunks the running thread takes over the rest. Each
+// seven barriers; with chunks the running thread takes over the rest. Each
 // iteration writes only its own slots, so the bytes do not depend on who
 // ran which chunk.
 constexpr int kChunk = 256;
@@ -91,10 +91,25 @@ inline double inverse_cbrt_v(double J) {
   return y;
 }
 
+// Pass 0 (nodes): positions padded to 4 doubles (x, y, z, 0), so that the
+// corner-force pass loads a corner with one 4-lane vector.
+inline void padded_positions(const ForcePass& c) {
+  const double* x = c.x;
+  double* x4 = c.x4;
+  const int nv = c.nv;
+#pragma omp for schedule(dynamic, kChunk)
+  for (int i = 0; i < nv; ++i) {
+    x4[4 * i] = x[3 * i];
+    x4[4 * i + 1] = x[3 * i + 1];
+    x4[4 * i + 2] = x[3 * i + 2];
+    x4[4 * i + 3] = 0.0;
+  }
+}
+
 // Pass 1 (tets): current and grown reference volumes, gm; adds the
 // inverted tets to `inverted`. Called inside the parallel region.
 inline void tet_volumes(const ForcePass& c, long& inverted) {
-  const double* xp = c.x;
+  const double* xp = c.x4;
   const int* tp = c.nodes;
   const double *vref = c.vref, *ybar = c.ybar, *gr = c.gr;
   double *vv = c.vv, *gmv = c.gm;
@@ -110,10 +125,10 @@ inline void tet_volumes(const ForcePass& c, long& inverted) {
       for (int l = h; l < h + kSub; ++l) {
         const int e = e0 + l;
         const int* nd = tp + 4 * e;
-        const double* p0 = xp + 3 * nd[0];
-        const double* p1 = xp + 3 * nd[1];
-        const double* p2 = xp + 3 * nd[2];
-        const double* p3 = xp + 3 * nd[3];
+        const double* p0 = xp + 4 * nd[0];
+        const double* p1 = xp + 4 * nd[1];
+        const double* p2 = xp + 4 * nd[2];
+        const double* p3 = xp + 4 * nd[3];
         const double a00 = p1[0] - p0[0], a01 = p1[1] - p0[1], a02 = p1[2] - p0[2];
         const double a10 = p2[0] - p0[0], a11 = p2[1] - p0[1], a12 = p2[2] - p0[2];
         const double a20 = p3[0] - p0[0], a21 = p3[1] - p0[1], a22 = p3[2] - p0[2];
@@ -197,6 +212,49 @@ inline vd vsplat(double a) {
   return vd{} + a;
 }
 
+// x[k][r][j] = coordinate r of corner k of tet j (kSub tets from nd, 4
+// node indices each) from the padded positions x4 (#V x 4): one 4-lane load
+// per corner, transposed in registers (4 x 4 blocks; the scalar build loads
+// the three coordinates).
+inline void gather_corners(const double* x4, const int* nd, vd (&x)[4][3]) {
+#if FOLDKIT_FP_SUB == 1
+  for (int k = 0; k < 4; ++k)
+    for (int r = 0; r < 3; ++r) x[k][r][0] = x4[4 * nd[k] + r];
+#else
+  typedef double v4 __attribute__((vector_size(32)));
+  auto load4 = [](const double* p) {
+    v4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  };
+  for (int k = 0; k < 4; ++k) {
+    v4 X[kSub / 4], Y[kSub / 4], Z[kSub / 4];
+    for (int q = 0; q < kSub / 4; ++q) {
+      const int* n = nd + 16 * q + k;
+      const v4 R0 = load4(x4 + 4 * n[0]), R1 = load4(x4 + 4 * n[4]);
+      const v4 R2 = load4(x4 + 4 * n[8]), R3 = load4(x4 + 4 * n[12]);
+      const v4 t0 = __builtin_shufflevector(R0, R1, 0, 4, 2, 6);  // x0 x1 z0 z1
+      const v4 t1 = __builtin_shufflevector(R0, R1, 1, 5, 3, 7);  // y0 y1 . .
+      const v4 t2 = __builtin_shufflevector(R2, R3, 0, 4, 2, 6);  // x2 x3 z2 z3
+      const v4 t3 = __builtin_shufflevector(R2, R3, 1, 5, 3, 7);  // y2 y3 . .
+      X[q] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+      Y[q] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+      Z[q] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+    }
+#if FOLDKIT_FP_SUB == 4
+    x[k][0] = X[0];
+    x[k][1] = Y[0];
+    x[k][2] = Z[0];
+#else
+    static_assert(kSub == 8);
+    x[k][0] = __builtin_shufflevector(X[0], X[1], 0, 1, 2, 3, 4, 5, 6, 7);
+    x[k][1] = __builtin_shufflevector(Y[0], Y[1], 0, 1, 2, 3, 4, 5, 6, 7);
+    x[k][2] = __builtin_shufflevector(Z[0], Z[1], 0, 1, 2, 3, 4, 5, 6, 7);
+#endif
+  }
+#endif
+}
+
 // inverse_cbrt_v on kSub lanes (the same operations).
 inline vd inverse_cbrt_vec(vd J) {
   const vi i = std::bit_cast<vi>(J);
@@ -209,21 +267,19 @@ inline vd inverse_cbrt_vec(vd J) {
 
 // Corner forces of kSub tets from e0 (within one block; l0 = e0 mod kBlock)
 // by the regular closed form dE/dA = V0 P M^T + pbar cof(A) / 6,
-// M = (G Ahat)^-1, into out[12 e ...]; wdev[l] = V0 W_dev. Returns the bit
+// M = (G Ahat)^-1, into out[kForceSlot e ...]; wdev[l] = V0 W_dev. Returns the bit
 // mask (bit l of the block) of the lanes that fail its cheap regularity
 // bound (their results are to be redone by irregular_tet_forces).
 inline unsigned sub_block_forces(const ForcePass& c, int e0, int l0, const double* rb,
                                  double* wdev) {
-  const double* xp = c.x;
   const double* pn = c.pn;
   const bool iso = c.iso;
   // Gathers: the tets' corner positions, nodal pressures, gm and V0.
   vd x[4][3], pbar, gm, V0;
+  gather_corners(c.x4, c.nodes + 4 * e0, x);
   for (int j = 0; j < kSub; ++j) {
     const int e = e0 + j;
     const int* nd = c.nodes + 4 * e;
-    for (int k = 0; k < 4; ++k)
-      for (int r = 0; r < 3; ++r) x[k][r][j] = xp[3 * nd[k] + r];
     pbar[j] = 0.25 * (pn[nd[0]] + pn[nd[1]] + pn[nd[2]] + pn[nd[3]]);
     gm[j] = c.gm[e];
     V0[j] = c.vv[2 * e + 1];
@@ -295,23 +351,14 @@ inline unsigned sub_block_forces(const ForcePass& c, int e0, int l0, const doubl
   const vd D20 = cb * b20 + cc * B20;
   const vd D21 = cb * b21 + cc * B21;
   const vd D22 = cb * b22 + cc * B22;
-  // Corner forces -dE/dx: node 0 gets the row sums, node c + 1 -D(:, c).
-  // The kSub tets' 12 values are consecutive in out: a transpose.
-  const vd o[12] = {D00 + D01 + D02,
-                    D10 + D11 + D12,
-                    D20 + D21 + D22,
-                    -D00,
-                    -D10,
-                    -D20,
-                    -D01,
-                    -D11,
-                    -D21,
-                    -D02,
-                    -D12,
-                    -D22};
-  double* ob = c.out + 12 * e0;
+  // Corner forces -dE/dx: node c + 1 gets -D(:, c), node 0 the row sums;
+  // only D is stored (9 values per tet, columns), the gather forms the rest
+  // (force_passes.hpp). The kSub tets' 9 values are consecutive in out: a
+  // transpose.
+  const vd o[9] = {D00, D10, D20, D01, D11, D21, D02, D12, D22};
+  double* ob = c.out + kForceSlot * e0;
   for (int j = 0; j < kSub; ++j)
-    for (int k = 0; k < 12; ++k) ob[12 * j + k] = o[k][j];
+    for (int k = 0; k < kForceSlot; ++k) ob[kForceSlot * j + k] = o[k][j];
   const vd wd = V0 * (0.5 * mu * (I1 * jm23 - 3.0));
   std::memcpy(wdev + l0, &wd, sizeof wd);
   return irregular;
@@ -346,7 +393,9 @@ inline void corner_forces(const ForcePass& c) {
   }
 }
 
-// Pass 6 (nodes): each node gathers its corner forces in incidence order.
+// Pass 6 (nodes): each node gathers its corner forces in incidence order:
+// -D(:, c - 1) of the tet for corner c > 0, the row sums of D (summed in
+// the order D(:, 0) + D(:, 1) + D(:, 2)) for corner 0.
 inline void gather_forces(const ForcePass& c) {
   const int *off = c.off, *sl = c.sl;
   const double* out = c.out;
@@ -356,10 +405,18 @@ inline void gather_forces(const ForcePass& c) {
   for (int i = 0; i < nv; ++i) {
     double fx = 0.0, fy = 0.0, fz = 0.0;
     for (int k = off[i]; k < off[i + 1]; ++k) {
-      const double* o = out + 3 * sl[k];
-      fx += o[0];
-      fy += o[1];
-      fz += o[2];
+      const int s = sl[k], corner = s & 3;
+      const double* d = out + kForceSlot * (s >> 2);
+      if (corner == 0) {
+        fx += d[0] + d[3] + d[6];
+        fy += d[1] + d[4] + d[7];
+        fz += d[2] + d[5] + d[8];
+      } else {
+        const double* o = d + 3 * (corner - 1);
+        fx -= o[0];
+        fy -= o[1];
+        fz -= o[2];
+      }
     }
     fp[3 * i] = fx;
     fp[3 * i + 1] = fy;
@@ -375,6 +432,7 @@ long FOLDKIT_FP_ENTRY(const ForcePass& c, bool parallel) {
   // the passes.
 #pragma omp parallel if (parallel)
   {
+    padded_positions(c);
     tet_volumes(c, inverted);
     nodal_volumes(c);
     volumetric_factors(c);
