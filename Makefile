@@ -50,6 +50,13 @@ BENCH_OBJ:= $(BENCH_SRC:%.cpp=$(BUILD)/%.o)
 # evaluated only by make demo.
 DEMO_TOOLS    = $(sort $(patsubst $$(BIN)/%,%,$(shell grep -ho '$$(BIN)/[a-z0-9-]*' pipelines/demo.mk pipelines/common.mk)))
 DEMO_LIB_SRC  = $(shell scripts/lib-sources.sh $(DEMO_TOOLS:%=tools/%.cpp))
+# The CGAL files, slowest first (compile CPU in results/demo/BUILD.md): listed
+# first, make -j2 starts them first, so that the 160 s tetrahedralise.o runs
+# beside the rest of the build instead of alone at its end.
+DEMO_SLOW_SRC = lib/meshing/tetrahedralise.cpp lib/measure/convex_hull_area.cpp \
+                lib/mesh/check_closed_surface.cpp lib/model/extract_surface.cpp \
+                lib/meshing/distance_to_surface.cpp lib/meshing/mesh_prep.cpp
+DEMO_LIB_ORDER = $(foreach f,$(DEMO_SLOW_SRC),$(filter $(f),$(DEMO_LIB_SRC))) $(filter-out $(DEMO_SLOW_SRC),$(DEMO_LIB_SRC))
 # `$(call timed,WHAT) COMMAND`: runs COMMAND and prints its wall and CPU time
 # (user + sys, the figure that stays put on a loaded machine).
 timed = /usr/bin/time -f "[demo] $(1): %e s wall, %U s user + %S s sys CPU"
@@ -128,7 +135,7 @@ bench:
 
 # Only the tools the demo runs, from their own archive (see DEMO_TOOLS).
 demo-tools:
-	@$(MAKE) --no-print-directory -j$(JOBS) LIB_SRC="$(DEMO_LIB_SRC)" \
+	@$(MAKE) --no-print-directory -j$(JOBS) LIB_SRC="$(DEMO_LIB_ORDER)" \
 	  LIBA=$(BUILD)/libfoldkit-demo.a $(DEMO_TOOLS:%=$(BUILD)/bin/%)
 
 # Build and pipeline are timed apart: a first run's time is mostly the build.

@@ -32,11 +32,11 @@ ToolSpec spec() {
           {kStudy}};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("SURFACE", opt.input, "triangle surface; - = stdin")->required();
   add_output(app, "-o,--output", opt.output, "result file; - = stdout")->capture_default_str();
   app.add_option("--format", opt.format, "json | line")
-      ->check(CLI::IsMember({"json", "line"}))
+      ->check(IsMember({"json", "line"}))
       ->capture_default_str();
 }
 

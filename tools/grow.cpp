@@ -38,9 +38,9 @@ struct Options {
   ModelParams given;  // bound to the options (model units)
   bool no_contact = false;
   std::string bll = "wang";
-  CLI::Option *o_thick = nullptr, *o_thicken = nullptr, *o_alpha = nullptr, *o_mug = nullptr,
-              *o_muw = nullptr, *o_bulk = nullptr, *o_rho = nullptr, *o_damp = nullptr,
-              *o_dts = nullptr, *o_noc = nullptr, *o_bll = nullptr, *o_kc = nullptr;
+  Option *o_thick = nullptr, *o_thicken = nullptr, *o_alpha = nullptr, *o_mug = nullptr,
+         *o_muw = nullptr, *o_bulk = nullptr, *o_rho = nullptr, *o_damp = nullptr, *o_dts = nullptr,
+         *o_noc = nullptr, *o_bll = nullptr, *o_kc = nullptr;
 } opt;
 
 std::string num(double v) {
@@ -161,11 +161,11 @@ ToolSpec spec() {
       {kTallinen2016, kStudy}};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("STATE", opt.input, "input state .vtu ('-' = stdin)")->required();
   app.add_option("--to-ga", opt.to_ga, "target gestational age, weeks, in [22, 44]")
       ->required()
-      ->check(CLI::Range(kGaMin, kGaMax));
+      ->check(Range(kGaMin, kGaMax));
   add_output(app, "-o,--output", opt.output, "output state .vtu ('-' = stdout)")->required();
   const ModelParams d;
   opt.given = d;
@@ -202,7 +202,7 @@ void usage(CLI::App& app) {
                            "disable self-contact and the midplane constraint");
   opt.o_bll =
       app.add_option("--bll-model", opt.bll, "BLL model for the output zoom: wang or tallinen")
-          ->check(CLI::IsMember({"wang", "tallinen"}))
+          ->check(IsMember({"wang", "tallinen"}))
           ->capture_default_str();
   app.add_flag("--override-params", opt.override_params,
                "allow options that differ from the parameters stored in the state");
@@ -217,10 +217,10 @@ void usage(CLI::App& app) {
   app.add_option("--max-substep-level", opt.max_substep_level,
                  "deepest sub-step level k (dt / 2^k) a fast base step may be split to; 0 "
                  "takes every step whole")
-      ->check(CLI::Range(0, kMaxSubstepLevel))
+      ->check(Range(0, kMaxSubstepLevel))
       ->capture_default_str();
   app.add_option("--log-every", opt.log_every, "log every N global steps")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--checkpoint", opt.checkpoint,
                  "state file written every --checkpoint-every global steps (atomically); when "
@@ -228,7 +228,7 @@ void usage(CLI::App& app) {
                  "--to-ga), the run resumes from it, with the bytes of an uninterrupted run; "
                  "removed when the output is written");
   app.add_option("--checkpoint-every", opt.checkpoint_every, "global steps between checkpoints")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
 }
 

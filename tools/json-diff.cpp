@@ -28,14 +28,14 @@ ToolSpec spec() {
           "stdout. Exit status: 0 same, 1 different (or unreadable input), 2 usage."};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("A", path_a, "first JSON file (reference)")->required();
   app.add_option("B", path_b, "second JSON file")->required();
   app.add_option("--rtol", rtol, "relative tolerance")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--atol", atol, "absolute tolerance")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--ignore", ignore,
                  "member name ('runtime_s') or path ('.timing') to skip (repeatable)")
@@ -43,7 +43,7 @@ void usage(CLI::App& app) {
   app.add_flag("--provenance", provenance,
                "also compare .foldkit (the version and command line that wrote each file)");
   app.add_option("--max-reports", max_reports, "lines of differences shown at most")
-      ->check(CLI::Range(1, 100000))
+      ->check(Range(1, 100000))
       ->capture_default_str();
 }
 

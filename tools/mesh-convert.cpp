@@ -44,7 +44,7 @@ ToolSpec spec() {
           "value per vertex) as a point array named after the file (sulc for lh.sulc)."};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("INPUT", g_input, "input mesh file ('-' = stdin)")->required();
   add_output(app, "-o,--output", g_output, "output mesh file ('-' = stdout)")->required();
   app.add_option("--mesh-format", g_format,

@@ -28,21 +28,21 @@ ToolSpec spec() {
           "values) on stdout. Exit status: 0 same, 1 different (or unreadable input), 2 usage."};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("A", path_a, "first mesh (reference)")->required();
   app.add_option("B", path_b, "second mesh")->required();
   app.add_option("--rtol", rel, "relative tolerance")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--atol", abs_tol, "absolute tolerance (in the data's units)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegativeNumber)
       ->capture_default_str();
   // The spellings before the --rtol/--atol convention (docs/design.md section 2.1).
-  deprecate(app.add_option("--tol", rel)->check(CLI::NonNegativeNumber), "--rtol");
-  deprecate(app.add_option("--abs", abs_tol)->check(CLI::NonNegativeNumber), "--atol");
+  deprecate(app.add_option("--tol", rel)->check(NonNegativeNumber), "--rtol");
+  deprecate(app.add_option("--abs", abs_tol)->check(NonNegativeNumber), "--atol");
   app.add_option("--ignore", ignore, "array name to skip (repeatable)")->take_all();
   app.add_option("--max-reports", max_reports, "lines of differences shown at most")
-      ->check(CLI::Range(1, 100000))
+      ->check(Range(1, 100000))
       ->capture_default_str();
 }
 

@@ -32,8 +32,8 @@ bool g_half = false, g_no_optimise = false, g_remesh = false;
 double g_surface = kSurfaceSpacing, g_surface_mm = 0, g_interior = kInteriorSpacing,
        g_fine_depth = kFineDepth, g_grading = kGrading, g_sliver = 12.0, g_midplane_offset = 0;
 int g_hemispheres = 0;
-CLI::Option *g_opt_surface = nullptr, *g_opt_surface_mm = nullptr, *g_opt_half = nullptr,
-            *g_opt_hemi = nullptr;
+Option *g_opt_surface = nullptr, *g_opt_surface_mm = nullptr, *g_opt_half = nullptr,
+       *g_opt_hemi = nullptr;
 
 }  // namespace
 
@@ -59,7 +59,7 @@ ToolSpec spec() {
           {kTallinen2016, kStudy}};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("INPUT", g_input, "closed surface or tet mesh; none: the built-in default brain");
   add_output(app, "-o,--output", g_output, "state .vtu to write ('-' = stdout)")->required();
   g_opt_half = app.add_flag(
@@ -67,27 +67,27 @@ void usage(CLI::App& app) {
   g_opt_surface =
       app.add_option("--surface-spacing", g_surface, "target surface edge length, model units")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
+          ->check(PositiveNumber);
   g_opt_surface_mm = app.add_option("--surface-spacing-mm", g_surface_mm,
                                     "target surface edge length, mm (1 model unit = 59 mm)")
-                         ->check(CLI::PositiveNumber)
+                         ->check(PositiveNumber)
                          ->excludes(g_opt_surface);
   app.add_option("--interior-spacing", g_interior,
                  "target edge length deep inside, model units (coarser than the surface)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber);
   app.add_option("--fine-depth", g_fine_depth,
                  "depth below the surface meshed at the surface spacing, model units")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegativeNumber);
   app.add_option("--grading", g_grading,
                  "growth of the edge length per unit depth beyond --fine-depth (dimensionless)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegativeNumber);
   app.add_option("--sliver-bound", g_sliver,
                  "smallest dihedral angle sought by sliver perturbation and exudation, degrees")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 30.0));
+      ->check(Range(0.0, 30.0));
   app.add_flag("--no-optimise", g_no_optimise, "skip sliver perturbation and exudation");
   app.add_flag("--remesh", g_remesh,
                "INPUT a tet mesh: keep only its boundary surface and mesh it afresh at the "
@@ -96,16 +96,16 @@ void usage(CLI::App& app) {
                  "distance to surface: 'triangle' (nearest surface triangle) or 'node' (nearest "
                  "surface node, as the public codes)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"triangle", "node"}));
+      ->check(IsMember({"triangle", "node"}));
   app.add_option("--growth-mask", g_mask,
                  "'uniform' (gr = 1) or 'basal' (Tallinen's non-growing basal ellipsoid, "
                  "model coordinates, x longitudinal, z up)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"uniform", "basal"}));
+      ->check(IsMember({"uniform", "basal"}));
   g_opt_hemi = app.add_option("--hemispheres", g_hemispheres,
                               "1 (half brain) or 2 (whole brain: midplane constraint); "
                               "default: 2 for the default brain, 1 with --half or an INPUT")
-                   ->check(CLI::IsMember({1, 2}));
+                   ->check(IsMember({1, 2}));
   app.add_option("--midplane-axis", g_midplane_axis,
                  "INPUT with --hemispheres 2: axis normal to the midplane (x, y, z)")
       ->capture_default_str();

@@ -23,22 +23,22 @@ ToolSpec spec() {
           "per column (top), and a title, in the built-in 5x7 font. Writes an RGB PNG."};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("IMAGE", inputs, "PNG images, row by row")->required();
   add_output(app, "-o,--output", output, "output PNG ('-' = stdout)")->required();
   app.add_option("--cols,--columns", cols,
                  "columns of the grid (default: number of --col-label, else all in one row)")
-      ->check(CLI::Range(1, 1000));
+      ->check(Range(1, 1000));
   app.add_option("--label", labels, "label under each image, in input order (repeatable)")
       ->take_all();
   app.add_option("--row-label", row_labels, "label left of each row (repeatable)")->take_all();
   app.add_option("--col-label", col_labels, "label above each column (repeatable)")->take_all();
   app.add_option("--title", title, "title above the grid");
   app.add_option("--padding", padding, "space between cells, pixels")
-      ->check(CLI::Range(0, 1000))
+      ->check(Range(0, 1000))
       ->capture_default_str();
   app.add_option("--font-scale", font_scale, "text magnification")
-      ->check(CLI::Range(1, 16))
+      ->check(Range(1, 16))
       ->capture_default_str();
   app.add_option("--background", background, "background colour (#rrggbb, white, black)")
       ->capture_default_str();

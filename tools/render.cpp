@@ -39,7 +39,7 @@ ToolSpec spec() {
           "negative/sulcal, hue = |band|). Output bytes do not depend on --threads."};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("MESH", input, "surface or tet mesh to draw ('-' = stdin)")->required();
   add_output(app, "-o,--output", output, "output PNG ('-' = stdout)")->required();
   app.add_option("--view", view_name,
@@ -53,21 +53,21 @@ void usage(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--elevation", elevation, "raise the camera, degrees")->capture_default_str();
   app.add_option("--width", width, "image width, pixels")
-      ->check(CLI::Range(1, 8192))
+      ->check(Range(1, 8192))
       ->capture_default_str();
   app.add_option("--height", height, "image height, pixels")
-      ->check(CLI::Range(1, 8192))
+      ->check(Range(1, 8192))
       ->capture_default_str();
   app.add_option("--supersample", supersample, "anti-aliasing samples per pixel along each axis")
-      ->check(CLI::Range(1, 8))
+      ->check(Range(1, 8))
       ->capture_default_str();
   app.add_option("--zoom", zoom,
                  "magnification relative to fitting the frame (or to --fixed-scale)")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--fixed-scale", fixed_scale,
                  "MM_PER_PIXEL: draw at this scale, centred, instead of fitting")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber);
   app.add_option("--color-by", color_by, "point array to colour by (1 component)");
   app.add_option("--colormap", colormap_name,
                  "auto, diverging, sequential or categorical (auto: "
@@ -80,22 +80,22 @@ void usage(CLI::App& app) {
   app.add_option("--clip-quantile", clip_quantile,
                  "quantile of |values| at which the default "
                  "symmetric range clips")
-      ->check(CLI::Range(0.5, 1.0))
+      ->check(Range(0.5, 1.0))
       ->capture_default_str();
   app.add_option("--background", background, "background colour (white, black, grey, #rrggbb)")
       ->capture_default_str();
   app.add_option("--surface-color", surface_color, "surface colour without --color-by")
       ->capture_default_str();
   app.add_option("--ao", ao, "strength of crease darkening (ambient occlusion), 0 = off")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(Range(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--title", title, "text drawn at the top left (built-in 5x7 font, ASCII)");
   app.add_option("--font-scale", font_scale, "text magnification (0: from the image height)")
-      ->check(CLI::Range(0, 16))
+      ->check(Range(0, 16))
       ->capture_default_str();
   app.add_flag("--colorbar", colorbar, "draw a colour bar with its range under the surface");
   app.add_option("--scale-bar", scale_bar_mm, "draw a scale bar of this length, mm, bottom right")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber);
 }
 
 void run() {

@@ -39,36 +39,36 @@ ToolSpec spec() {
           {kTallinen2016, kAllen1969}};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   add_output(app, "-o,--output", opt.output, "output state .vtu ('-' = stdout)")->required();
   app.add_option("--nx", opt.p.nx, "cells along x (wrinkling direction)")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--ny", opt.p.ny, "cells along y (plane-strain direction)")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--nz", opt.p.nz, "cells along z (height)")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--spacing", opt.p.spacing, "cell edge a, model units (stored as mesh_spacing)")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--amplitude", opt.p.amplitude,
                  "top-surface imperfection amplitude, model units, < spacing/4")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--seed", opt.p.seed, "imperfection seed")->capture_default_str();
   app.add_option("--growth-normal", opt.normal, "tet_normal axis: z (default) or y")
-      ->check(CLI::IsMember({"x", "y", "z"}))
+      ->check(IsMember({"x", "y", "z"}))
       ->capture_default_str();
   app.add_option("--film-layers", opt.p.film_layers,
                  "graded mesh: layers through the top --film-thickness (0 = uniform grid); "
                  "mesh_spacing becomes the smallest cell edge")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--film-thickness", opt.p.film_thickness,
                  "film thickness h of the graded mesh, model units, in (0, nz spacing)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegativeNumber);
   app.add_flag("--mirror-cells", opt.p.mirror_cells,
                "mirror every odd cell along x, so the roller ends are exact mirror planes of "
                "the mesh (a flat film then stays flat)");

@@ -26,7 +26,7 @@ ToolSpec spec() {
           "the series."};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("FILE", g_inputs, ".vtu surfaces or states, each with the time field")->required();
   add_output(app, "-o,--output", g_output, "collection file (.pvd)")->required();
   app.add_option("--time-field", g_field, "field data giving each file's time step")

@@ -44,19 +44,17 @@ ToolSpec spec() {
           "radius, subdivisions, bump_l, bump_m, bump_amplitude."};
 }
 
-void usage(CLI::App& app) {
-  app.add_option("SHAPE", opt.shape, "shape to make")
-      ->required()
-      ->check(CLI::IsMember({"icosphere"}));
+void usage(App& app) {
+  app.add_option("SHAPE", opt.shape, "shape to make")->required()->check(IsMember({"icosphere"}));
   add_output(app, "-o,--output", opt.output, "surface file (.vtu .vtk .gii .stl .off)")->required();
   app.add_option("--subdivisions", opt.subdivisions, "icosahedron subdivisions (0..9)")
-      ->check(CLI::Range(0, 9))
+      ->check(Range(0, 9))
       ->capture_default_str();
   app.add_option("--radius", opt.radius, "sphere radius R (mm)")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--bump-l", opt.bump_l, "degree L of the radial harmonic bump (0 = none)")
-      ->check(CLI::Range(0, 1000))
+      ->check(Range(0, 1000))
       ->capture_default_str();
   app.add_option("--bump-m", opt.bump_m, "order M of the bump, -L..L")->capture_default_str();
   app.add_option("--bump-amplitude", opt.bump_amplitude,

@@ -54,51 +54,51 @@ ToolSpec spec() {
           {kAllen1969}};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   add_output(app, "-o,--output", opt.output, "CSV: one row per wavelength")->required();
   add_output(app, "--summary", opt.summary, "JSON summary");
   app.add_option("--ratio", opt.ratio, "film / substrate shear modulus mu_f / mu_s")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--film-thickness", opt.h, "film thickness h, model units")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--film-layers", opt.film_layers, "element layers through the film")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--cells-x", opt.cells, "cells along the half wavelength")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--depth", opt.depth, "substrate depth, in wavelengths")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--lambda-over-h", opt.lambda_over_h, "wavelengths, in film thicknesses")
       ->required();
   app.add_option("--element", opt.element, "linear or quadratic")
-      ->check(CLI::IsMember({"linear", "quadratic"}))
+      ->check(IsMember({"linear", "quadratic"}))
       ->capture_default_str();
   app.add_flag("--smooth-film", opt.smooth,
                "grow's smooth gm step (H = h) instead of a sharp film");
   app.add_flag("--kuhn-cells", opt.kuhn,
                "plain Kuhn cells (default: mirror cells, so the flat state is uniform in x)");
   app.add_option("--bulk", opt.bulk, "bulk modulus K")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--dt-scale", opt.dt_scale, "time step scale")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--duration", opt.duration, "run length per lambda^2, model time")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--ramp", opt.ramp, "growth ramp, model time")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--rtol", opt.tol, "relative width of the final strain bracket")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
-  deprecate(app.add_option("--tol", opt.tol)->check(CLI::PositiveNumber), "--rtol");
+  deprecate(app.add_option("--tol", opt.tol)->check(PositiveNumber), "--rtol");
   app.add_option("--max-evals", opt.max_evals, "runs per wavelength at most")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--strain-bracket", opt.bracket,
                  "first two strains (default 0.9 and 1.3 times the plane-strain prediction)")

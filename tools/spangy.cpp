@@ -257,19 +257,19 @@ ToolSpec spec() {
           {kGermanaud2012, kStudy}};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("SURFACE", opt.input, "closed triangle surface (mm); - = stdin")->required();
   add_output(app, "-o,--output", opt.output, "result (--format); - = stdout")
       ->capture_default_str();
   app.add_option("--format", opt.format, "json (everything) | csv (the bands, one row each)")
-      ->check(CLI::IsMember({"json", "csv"}))
+      ->check(IsMember({"json", "csv"}))
       ->capture_default_str();
   app.add_flag("--coefficients", opt.coefficients,
                "JSON: add every eigenpair's lambda and coefficient C_i (coefficients.lambda, .c)");
   app.add_option("--eigenpairs", opt.eigenpairs_arg,
                  "number N of Laplace-Beltrami eigenpairs (below the vertex count), or band6: N "
                  "chosen so that band 6 reaches 2048 lambda_1")
-      ->check(CLI::Validator(
+      ->check(Custom(
           [](std::string& v) {
             return parse_eigenpairs(v) ? std::string()
                                        : "must be a positive count or band6, not '" + v + "'";
@@ -288,11 +288,11 @@ void usage(CLI::App& app) {
       ->capture_default_str();
   app.add_flag("--no-clip", opt.no_clip, "keep curvature outliers (no z-score 3 clipping)");
   app.add_option("--max-iterations", opt.max_iterations, "ARPACK restarts allowed per Lanczos run")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_option("--slice-eigenpairs", opt.slice,
                  "eigenpairs per spectrum slice (Lanczos run); 0 = automatic")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegativeNumber)
       ->capture_default_str();
   const double phys = physical_memory_bytes();
   opt.max_memory_gib =
@@ -301,7 +301,7 @@ void usage(CLI::App& app) {
                  "refuse runs whose estimated peak memory (eigenvectors, LDL^T factors, Lanczos "
                  "work of the --threads workers, matrices) exceeds this, GiB; default 80% of the "
                  "physical memory")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber)
       ->capture_default_str();
   app.add_flag("--allow-pinched", opt.allow_pinched,
                "analyse a pinched surface (nearly disconnected lobes: lambda_1 is a neck mode) "

@@ -25,7 +25,7 @@ ToolSpec spec() {
           {kStudy, kGermanaud2012}};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("ROW", g_rows, "HI_MM,SURFACE,GI_JSON,SPANGY_JSON per state")->required();
   add_output(app, "--csv", g_csv, "write all columns as CSV");
   add_output(app, "--markdown", g_markdown, "write the table as Markdown");

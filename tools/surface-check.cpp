@@ -33,12 +33,12 @@ ToolSpec spec() {
           "surface is like; only unreadable input fails."};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("SURFACE", opt.input, "triangle surface; - = stdin")->required();
   add_output(app, "-o,--output", opt.output, "JSON result file; - = stdout")->capture_default_str();
   app.add_option("--list", opt.list,
                  "intersecting pairs listed in the JSON (the count is complete)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegativeNumber)
       ->capture_default_str();
 }
 

@@ -50,7 +50,7 @@ ToolSpec spec() {
           {kStudy}};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("STATE", opt.input, "state .vtu (or .vtk) written by mesh-prep or grow; - = stdin")
       ->required();
   add_output(app, "-o,--output", opt.output,
@@ -62,15 +62,15 @@ void usage(CLI::App& app) {
   deprecate(app.add_option("--format", opt.format), "--mesh-format");
   app.add_option("--bll-model", opt.bll_model,
                  "BLL model for the zoom: wang | tallinen (default: the state's, else wang)")
-      ->check(CLI::IsMember({"wang", "tallinen"}));
+      ->check(IsMember({"wang", "tallinen"}));
   app.add_option("--hemisphere", opt.hemisphere,
                  "both | left | right (left/right: whole brains, cut at the midplane and capped)")
-      ->check(CLI::IsMember({"both", "left", "right"}))
+      ->check(IsMember({"both", "left", "right"}))
       ->capture_default_str();
   app.add_option("--frame", opt.frame,
                  "bll: mm, zoomed to the BLL model (for measures); subject: the input mesh's own "
                  "coordinates and units (overlays the MRI; no zoom)")
-      ->check(CLI::IsMember({"bll", "subject"}))
+      ->check(IsMember({"bll", "subject"}))
       ->capture_default_str();
 }
 

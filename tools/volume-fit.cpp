@@ -48,7 +48,7 @@ ToolSpec spec() {
           {kStudy}};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("SURFACE", opt.surfaces, "surfaces of one set (label from their BLL model)");
   app.add_option("--set", opt.sets, "LABEL FILE...: a labelled set of surfaces (repeatable)")
       ->expected(2, -1)
@@ -62,15 +62,15 @@ void usage(CLI::App& app) {
   add_output(app, "--chart", opt.chart, "PNG chart of volume against GA (needs gnuplot)");
   app.add_option("--bll-model", opt.bll_model,
                  "BLL model claimed by sets whose label and surfaces do not say: wang | tallinen")
-      ->check(CLI::IsMember({"wang", "tallinen"}));
+      ->check(IsMember({"wang", "tallinen"}));
   app.add_option("--check", opt.check,
                  "fail (exit 1) when the volume fit deviates from the study's fit by more than TOL "
                  "(relative)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegativeNumber);
   app.add_option("--check-bll", opt.check_bll,
                  "fail (exit 1) when a measured BLL differs from its claimed BLL by more than TOL "
                  "(relative)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegativeNumber);
 }
 
 void run() {

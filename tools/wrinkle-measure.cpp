@@ -35,7 +35,7 @@ ToolSpec spec() {
           {kAllen1969}};
 }
 
-void usage(CLI::App& app) {
+void usage(App& app) {
   app.add_option("STATE", opt.input, "slab state .vtu ('-' = stdin)")->required();
   add_output(app, "-o,--output", opt.output, "JSON result; - = stdout")->capture_default_str();
   add_output(app, "--profile", opt.profile, "CSV of the top profile: X,x,z,w (model units)");

@@ -10,11 +10,95 @@
 //   exit 2  foldkit::UsageError or a command-line parse error, printed as
 //           "<tool>: error: <message>" and "Run '<tool> --help' for usage."
 #pragma once
-#include <CLI/CLI.hpp>
+#include <cstddef>
+#include <deque>
+#include <functional>
+#include <initializer_list>
+#include <memory>
 #include <string>
 #include <vector>
 
+// CLI11 itself is included by core/cli.cpp and core/tool_main.cpp only: its
+// header costs about 11 CPU s per translation unit at -O3, so the tools see
+// the small foldkit API below instead (docs/design.md section 1).
+namespace CLI {
+class App;
+class Option;
+class Validator;
+}  // namespace CLI
+
 namespace foldkit::cli {
+
+// A check of an option's value (Option::check), a CLI11 validator: the
+// --help text and the error messages are CLI11's own.
+class Check {
+ public:
+  explicit Check(std::shared_ptr<const CLI::Validator> validator);
+  const CLI::Validator& validator() const { return *validator_; }
+
+ private:
+  std::shared_ptr<const CLI::Validator> validator_;
+};
+// Like CLI::Range: the value lies in [lo, hi] (--help shows "INT in [lo - hi]"
+// or "FLOAT in [lo - hi]", hence one overload per type).
+Check Range(int lo, int hi);
+Check Range(double lo, double hi);
+// Like CLI::IsMember: the value is one of `values`.
+Check IsMember(std::initializer_list<std::string> values);
+Check IsMember(std::initializer_list<int> values);
+// Like CLI::Validator(check, description): `check` returns "" for a valid
+// value, else the error message (it may also rewrite the value);
+// `description` is shown by --help after the type (often "").
+Check Custom(std::function<std::string(std::string&)> check, const std::string& description);
+// Like CLI::PositiveNumber and CLI::NonNegativeNumber.
+extern const Check PositiveNumber;
+extern const Check NonNegativeNumber;
+
+// One declared option or flag: the subset of CLI::Option the tools use, each
+// method forwarding to CLI11's of the same name (and returning this, so that
+// calls chain as in CLI11).
+class Option {
+ public:
+  explicit Option(CLI::Option* option) : option_(option) {}
+  Option* check(const Check& check);
+  Option* capture_default_str();
+  Option* required(bool value = true);
+  Option* excludes(Option* other);
+  Option* expected(int count);
+  Option* expected(int min, int max);
+  Option* allow_extra_args(bool value = true);
+  Option* take_all();
+  Option* delimiter(char separator);
+  Option* type_name(const std::string& name);  // the type shown by --help, e.g. "N|band6"
+  std::size_t count() const;                   // how many times the option was given
+  std::string get_name() const;
+  CLI::Option* cli11() const { return option_; }
+
+ private:
+  CLI::Option* option_;
+};
+
+// The parser a tool declares its arguments on (usage() below): a handle on
+// the CLI::App that tool_main.cpp owns. Options stay valid while it lives.
+class App {
+ public:
+  explicit App(CLI::App& app) : app_(&app) {}
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+  // Like CLI::App::add_option; T is one of the types instantiated in
+  // core/cli.cpp (string, int, long, long long, unsigned, unsigned long,
+  // double, vectors of string, int and double, a vector of string vectors).
+  template <typename T>
+  Option* add_option(const std::string& names, T& variable, const std::string& description = "");
+  // Like CLI::App::add_flag, on a bool.
+  Option* add_flag(const std::string& names, bool& flag, const std::string& description = "");
+  CLI::App& cli11() { return *app_; }
+
+ private:
+  Option* wrap(CLI::Option* option);
+  CLI::App* app_;
+  std::deque<Option> options_;  // stable addresses
+};
 
 struct ToolSpec {
   std::string name;         // the command users type, e.g. "gi"
@@ -42,8 +126,8 @@ inline const char* const kAllen1969 =
 
 // ---- defined by each tool ----
 ToolSpec spec();
-void usage(CLI::App& app);  // declare positional arguments and options
-void run();                 // the work; throw Error / UsageError on failure
+void usage(App& app);  // declare positional arguments and options
+void run();            // the work; throw Error / UsageError on failure
 
 // ---- provided by the framework ----
 bool quiet();
@@ -55,8 +139,8 @@ const std::string& tool_name();
 // before run(), the framework checks every declared output that was given
 // a value (check_output below), and refuses two outputs naming the same
 // file; so nothing is computed for an output that cannot be written.
-CLI::Option* add_output(CLI::App& app, const std::string& names, std::string& path,
-                        const std::string& description);
+Option* add_output(App& app, const std::string& names, std::string& path,
+                   const std::string& description);
 
 // Throws UsageError when `path` is an existing regular file and --force was
 // not given, or when its directory does not exist or is not writable. "-"
@@ -69,7 +153,7 @@ void check_output(const std::string& path);
 // option `current`, e.g. "--tol" for "--rtol") as a deprecated spelling: it
 // is hidden from --help and using it warns "<old> is deprecated; use
 // <current>". Returns old_spelling.
-CLI::Option* deprecate(CLI::Option* old_spelling, const std::string& current);
+Option* deprecate(Option* old_spelling, const std::string& current);
 
 // A message on stderr prefixed by the tool name, unless --quiet.
 void info(const std::string& message);

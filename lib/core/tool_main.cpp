@@ -11,6 +11,8 @@
 #include <map>
 #include <tuple>
 
+#include <CLI/CLI.hpp>
+
 #include "core/cli.hpp"
 #include "core/error.hpp"
 #include "core/provenance.hpp"
@@ -62,17 +64,17 @@ const std::string& tool_name() {
   return g_name;
 }
 
-CLI::Option* add_output(CLI::App& app, const std::string& names, std::string& path,
-                        const std::string& description) {
-  CLI::Option* o = app.add_option(names, path, description);
+Option* add_output(App& app, const std::string& names, std::string& path,
+                   const std::string& description) {
+  Option* o = app.add_option(names, path, description);
   g_outputs.emplace_back(o->get_name(), &path);
   return o;
 }
 
-CLI::Option* deprecate(CLI::Option* old_spelling, const std::string& current) {
+Option* deprecate(Option* old_spelling, const std::string& current) {
   // The name first: CLI11 gives hidden options (group "") an empty name.
-  g_deprecated.emplace_back(old_spelling, old_spelling->get_name(), current);
-  old_spelling->group("");  // not listed by --help
+  g_deprecated.emplace_back(old_spelling->cli11(), old_spelling->get_name(), current);
+  old_spelling->cli11()->group("");  // not listed by --help
   return old_spelling;
 }
 
@@ -151,8 +153,11 @@ int main(int argc, char** argv) {
   app.add_option("--threads", cli::g_threads, "number of threads (results do not depend on it)")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
+  // The tool declares its options through the foldkit API (core/cli.hpp);
+  // `tool_app` keeps them alive until run() has finished.
+  cli::App tool_app(app);
   try {
-    cli::usage(app);
+    cli::usage(tool_app);
     // Every floating-point option refuses NaN and infinity at parse time
     // (CLI11's range checks let NaN through: every comparison is false).
     const CLI::Validator finite(
