@@ -1,6 +1,7 @@
 #include "io/xml_scan.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstring>
 
 #include "core/error.hpp"
@@ -161,7 +162,7 @@ class Scanner {
     if (b == pos_) fail("expected a name");
     return std::string(s_.substr(b, pos_ - b));
   }
-  static std::string decode_entities(std::string_view v) {
+  std::string decode_entities(std::string_view v) const {
     std::string out;
     out.reserve(v.size());
     for (std::size_t i = 0; i < v.size(); ++i) {
@@ -186,9 +187,16 @@ class Scanner {
       else if (ent == "apos")
         out += '\'';
       else if (!ent.empty() && ent[0] == '#') {
-        unsigned long code = ent.size() > 1 && (ent[1] == 'x' || ent[1] == 'X')
-                                 ? std::stoul(std::string(ent.substr(2)), nullptr, 16)
-                                 : std::stoul(std::string(ent.substr(1)));
+        // Digits only, of any length (std::stoul threw its own exceptions
+        // for "&#x;" or a code beyond unsigned long: a fuzz finding).
+        const bool hex = ent.size() > 1 && (ent[1] == 'x' || ent[1] == 'X');
+        const std::string_view digits = ent.substr(hex ? 2 : 1);
+        unsigned long code = 0;
+        const auto [end, ec] =
+            std::from_chars(digits.data(), digits.data() + digits.size(), code, hex ? 16 : 10);
+        if (digits.empty() || end != digits.data() + digits.size() || ec != std::errc() ||
+            code > 0x10FFFF)
+          fail("bad character reference (&#" + std::string(hex ? "x" : "") + "...;)");
         if (code < 128)
           out += static_cast<char>(code);
         else

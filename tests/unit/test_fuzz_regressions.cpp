@@ -145,3 +145,26 @@ TEST(FuzzRegressions, ZlibExpectedSizeIsOnlyAClaim) {
     EXPECT_EQ(std::string(e.what()), "zlib data inflates to more than the expected 999 bytes");
   }
 }
+
+// fuzz_gifti_ascii, campaign (UBSan build, after 71,560 executions): a
+// character reference "&#x" followed by a NUL and a control byte in an
+// attribute value made std::stoul throw std::invalid_argument, not a foldkit
+// Error; references with no digits, other characters or a code beyond
+// U+10FFFF are now refused.
+TEST(FuzzRegressions, GiftiBadCharacterReference) {
+  const std::string crash = bytes_of(
+      "PD94bWwgdmVyc2lvbj0iMS4wIiBlbmNvZGluZz0iVVRGLTgiPz4KPCFET0NUWVBFIEdJ4EZUSSBTWVNURU0gImh0dHA6"
+      "L2ZyPD94bWwgdmVyc2lvbj0iMS4wIiBlbmNvZGluZz0iVVRGLTgiPz4KPCFET0NUWVBFIEdJRlRJIFNZU1RFTSAiaHR0"
+      "cDovZnJzL2Rvd25sb2FkLnBocDxWYWx1ZT4vMTE1L2dpZnRpLmR0ZCI+CjxHSUZUSSBWZXJzaW9uPSKxLjAiIE51bWJl"
+      "ck88IVtDREFUQVt5cz0iNCI+CiAgPE1ldGFEYXRhPgogICAgPE1EPgogICAgICA8TmFtZT5BbmFhbFNtcnVjdHVyZWV0"
+      "YURhdGE+CiAgPExhYmVsVGFimJiYmJiYmCuYmJiYmJiYmJiYmJiYmJiYmJiYmJiYmJhgmJiYmGxlLz4KICA8RGF0YUFy"
+      "cmF5IEludGVudD0iTklGVElfSU5URU5UXyYjeAAeO0VUIiBEYXRhVHlwZT0iTklGVElHSV1GVEkgVk1zL2Rvd25sb2Fk"
+      "LnBocDxWYWx1ZT4vMTE1L2dpZnRpLmR0ZCI+CjxHSUZUSSBWZXJzaW9uPSKxLjAiIE51bWJlck88IVtDREFUQVt5cz0i"
+      "NCI+CiAgPE1ldGFEYXRhPgogICAgPE1EPgplbFRhYpiYmJiYmJgrmJiYmJiYmJiYmJiYmJiYmJiYmJiYmJiYmJiYmGxl"
+      "Lz4KICA8RGF0YUFycmF5IEludGVudD0iTklGVElfSU5URU5UXyYjeDQwO0VUIiBEYXRhVHlwZT0iTlJGVElHSV1GVEkg"
+      "Vk0gQWh0cj10");
+  expect_refused(gifti_format(), crash, "bad character reference");
+  const std::string head = "<?xml version=\"1.0\"?><GIFTI a=\"";
+  for (const char* ref : {"&#x;", "&#;", "&#12a;", "&#x110000;", "&#99999999999999999999999;"})
+    expect_refused(gifti_format(), head + ref + "\"></GIFTI>", "bad character reference");
+}

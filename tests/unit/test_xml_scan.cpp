@@ -40,3 +40,21 @@ TEST(XmlScan, DeeperNestingIsRefused) {
     }
   }
 }
+
+// Character references decode to their ASCII character ('?' beyond ASCII);
+// malformed ones are refused with a foldkit Error (a fuzz finding: std::stoul
+// threw its own exceptions, test_fuzz_regressions).
+TEST(XmlScan, CharacterReferences) {
+  const XmlDocument d = xml_parse("<a b=\"&#65;&#x42;&#X43;&amp;&#233;\"/>");
+  ASSERT_NE(d.root->attribute("b"), nullptr);
+  EXPECT_EQ(*d.root->attribute("b"), "ABC&?");
+  for (const char* bad : {"&#;", "&#x;", "&#6a;", "&#x-1;", "&#1114112;"}) {
+    try {
+      xml_parse(std::string("<a b=\"") + bad + "\"/>");
+      FAIL() << bad << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("bad character reference"), std::string::npos)
+          << e.what();
+    }
+  }
+}
