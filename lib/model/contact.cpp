@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "mesh/boundary.hpp"
@@ -17,21 +19,14 @@ namespace {
 // Below this many items a parallel region costs more than it saves.
 constexpr std::ptrdiff_t kMinParallel = 512;
 
+// Margin, in units of a, of the skip test in add_forces: far above the
+// rounding of distances between points of size 1 (1e-16), far below any
+// penetration that produces a force worth having.
+constexpr double kSkipMargin = 1e-9;
+
 Eigen::Vector3d row3(const Points& x, int i) {
   return x.row(i).transpose();
 }
-
-struct PairForce {
-  Eigen::Vector3d f;  // force on the node; the triangle gets -f split by u, v, w
-  double u, v, w;
-  bool active;
-};
-
-struct EdgePairForce {
-  Eigen::Vector3d f;  // force on the first edge, split (1 - s, s); the second gets -f by (1 - t, t)
-  double s, t;
-  bool active;
-};
 
 }  // namespace
 
@@ -81,6 +76,61 @@ Contact::Contact(const Tris& surface_faces, Eigen::Index num_points, double a, d
       side_[i] = s < -0.5 * a_ ? -1 : (s > 0.5 * a_ ? 1 : 0);
     }
   }
+  if (reference_.rows() == num_points_) find_rest_pairs();
+}
+
+void Contact::find_rest_pairs() {
+  // Once, at the reference positions: the pairs a rebuild treats as touching
+  // at rest. A rebuild looks them up instead of computing every listed pair's
+  // reference distance again; the distances come from the same functions on
+  // the same points, so the lists and gaps are the ones that computation gave.
+  const Eigen::Index nf = faces_.rows(), ne = edges_.rows();
+  const double hc = hc_, gap = edge_gap();
+  {
+    Points lo(nf, 3), hi(nf, 3);
+    for (Eigen::Index t = 0; t < nf; ++t) {
+      const auto p0 = reference_.row(faces_(t, 0)), p1 = reference_.row(faces_(t, 1)),
+                 p2 = reference_.row(faces_(t, 2));
+      lo.row(t) = p0.cwiseMin(p1).cwiseMin(p2);
+      hi.row(t) = p0.cwiseMax(p1).cwiseMax(p2);
+    }
+    const SpatialHash grid(lo, hi, std::max(3.0 * hc, a_));
+    for (int node : surface_nodes_) {
+      const Eigen::RowVector3d p = reference_.row(node);
+      grid.query(p.array() - hc, p.array() + hc, [&](int t) {
+        if (faces_(t, 0) == node || faces_(t, 1) == node || faces_(t, 2) == node) return;
+        if (((p - hi.row(t)).array() > hc).any() || ((lo.row(t) - p).array() > hc).any()) return;
+        const ClosestPoint c =
+            point_triangle_distance(p.transpose(), row3(reference_, faces_(t, 0)),
+                                    row3(reference_, faces_(t, 1)), row3(reference_, faces_(t, 2)));
+        if (c.distance < hc) rest_pairs_.push_back({node, t, c.distance});
+      });
+    }
+    std::sort(rest_pairs_.begin(), rest_pairs_.end());
+  }
+  Points lo(ne, 3), hi(ne, 3);
+  for (Eigen::Index e = 0; e < ne; ++e) {
+    const auto p0 = reference_.row(edges_(e, 0)), p1 = reference_.row(edges_(e, 1));
+    lo.row(e) = p0.cwiseMin(p1);
+    hi.row(e) = p0.cwiseMax(p1);
+  }
+  const SpatialHash grid(lo, hi, std::max(3.0 * gap, a_));
+  for (Eigen::Index i = 0; i < ne; ++i) {
+    const int a0 = edges_(i, 0), a1 = edges_(i, 1);
+    grid.query(lo.row(i).array() - gap, hi.row(i).array() + gap, [&](int e) {
+      if (e <= i) return;
+      const int b0 = edges_(e, 0), b1 = edges_(e, 1);
+      if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return;
+      if (((lo.row(i) - hi.row(e)).array() > gap).any() ||
+          ((lo.row(e) - hi.row(i)).array() > gap).any())
+        return;
+      if (segment_segment_distance(row3(reference_, a0), row3(reference_, a1), row3(reference_, b0),
+                                   row3(reference_, b1))
+              .distance < gap)
+        rest_edge_pairs_.emplace_back(static_cast<int>(i), e);
+    });
+  }
+  std::sort(rest_edge_pairs_.begin(), rest_edge_pairs_.end());
 }
 
 void Contact::check_rows(const Points& m, const char* what) const {
@@ -118,21 +168,22 @@ void Contact::rebuild(const Points& anchor) {
   const SpatialHash grid(lo, hi, cell);
 
   const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(surface_nodes_.size());
-  std::vector<std::vector<int>> lists(surface_nodes_.size());
+  // Per surface node: (triangle, distance at the anchor), sorted by triangle.
+  std::vector<std::vector<std::pair<int, double>>> lists(surface_nodes_.size());
   const double hs = hs_;
 #pragma omp parallel for schedule(dynamic, 64) if (ns > kMinParallel)
   for (std::ptrdiff_t i = 0; i < ns; ++i) {
     const int node = surface_nodes_[static_cast<std::size_t>(i)];
     const Eigen::RowVector3d p = anchor.row(node);
     const Eigen::Vector3d pv = p.transpose();
-    std::vector<int>& out = lists[static_cast<std::size_t>(i)];
+    std::vector<std::pair<int, double>>& out = lists[static_cast<std::size_t>(i)];
     grid.query(p.array() - hs, p.array() + hs, [&](int t) {
       if (faces_(t, 0) == node || faces_(t, 1) == node || faces_(t, 2) == node) return;
       // Cheap box test before the exact distance.
       if (((p - hi.row(t)).array() > hs).any() || ((lo.row(t) - p).array() > hs).any()) return;
       const ClosestPoint c = point_triangle_distance(
           pv, row3(anchor, faces_(t, 0)), row3(anchor, faces_(t, 1)), row3(anchor, faces_(t, 2)));
-      if (c.distance < hs) out.push_back(t);
+      if (c.distance < hs) out.emplace_back(t, c.distance);
     });
     std::sort(out.begin(), out.end());
   }
@@ -141,32 +192,55 @@ void Contact::rebuild(const Points& anchor) {
   for (const auto& l : lists) total += l.size();
   pair_node_.clear();
   pair_tri_.clear();
+  pair_anchor_distance_.clear();
   pair_node_.reserve(total);
   pair_tri_.reserve(total);
+  pair_anchor_distance_.reserve(total);
   for (std::size_t i = 0; i < lists.size(); ++i)
-    for (int t : lists[i]) {
+    for (const auto& [t, d] : lists[i]) {
       pair_node_.push_back(surface_nodes_[i]);
       pair_tri_.push_back(t);
+      pair_anchor_distance_.push_back(d);
     }
   // Rest gap of every pair, from the reference positions (the stress-free
   // state): a function of the pair alone, so a rebuild at a stored anchor
   // reproduces it and no state is needed beyond X.
   rest_gap_.assign(pair_node_.size(), hc_);
-  if (reference_.rows() == num_points_) {
-    const std::ptrdiff_t np = static_cast<std::ptrdiff_t>(pair_node_.size());
-#pragma omp parallel for schedule(static) if (np > kMinParallel)
-    for (std::ptrdiff_t q = 0; q < np; ++q) {
-      const std::size_t k = static_cast<std::size_t>(q);
-      const int t = pair_tri_[k];
-      const Eigen::Vector3d p = row3(reference_, pair_node_[k]), a = row3(reference_, faces_(t, 0)),
-                            b = row3(reference_, faces_(t, 1)), c = row3(reference_, faces_(t, 2));
-      const ClosestPoint cp = point_triangle_distance(p, a, b, c);
-      // Touching at rest: resist only further approach.
-      if (cp.distance < hc_) rest_gap_[k] = cp.distance;
-    }
+  for (std::size_t k = 0; k < pair_node_.size(); ++k) {
+    const auto it = std::lower_bound(rest_pairs_.begin(), rest_pairs_.end(),
+                                     RestPair{pair_node_[k], pair_tri_[k], 0.0});
+    if (it != rest_pairs_.end() && it->node == pair_node_[k] && it->tri == pair_tri_[k])
+      rest_gap_[k] = it->distance;
   }
   rebuild_edge_pairs(anchor);
+  // The pairs by anchor distance, with their nodes, for add_forces.
+  pair_near_.resize(pair_node_.size());
+  for (std::size_t k = 0; k < pair_node_.size(); ++k) {
+    const int t = pair_tri_[k];
+    pair_near_[k] = {pair_anchor_distance_[k],
+                     static_cast<int>(k),
+                     {pair_node_[k], faces_(t, 0), faces_(t, 1), faces_(t, 2)}};
+  }
+  edge_near_.resize(edge_first_.size());
+  for (std::size_t k = 0; k < edge_first_.size(); ++k) {
+    const int i = edge_first_[k], e = edge_second_[k];
+    edge_near_[k] = {edge_anchor_distance_[k],
+                     static_cast<int>(k),
+                     {edges_(i, 0), edges_(i, 1), edges_(e, 0), edges_(e, 1)}};
+  }
+  const auto by_distance = [](const NearPair& l, const NearPair& r) {
+    return l.distance < r.distance || (l.distance == r.distance && l.pair < r.pair);
+  };
+  std::sort(pair_near_.begin(), pair_near_.end(), by_distance);
+  std::sort(edge_near_.begin(), edge_near_.end(), by_distance);
   anchor_ = anchor;
+}
+
+std::size_t Contact::near_prefix(const std::vector<NearPair>& near, double distance) {
+  return static_cast<std::size_t>(
+      std::upper_bound(near.begin(), near.end(), distance,
+                       [](double d, const NearPair& p) { return d < p.distance; }) -
+      near.begin());
 }
 
 void Contact::rebuild_edge_pairs(const Points& anchor) {
@@ -185,14 +259,14 @@ void Contact::rebuild_edge_pairs(const Points& anchor) {
   }
   const double cell = std::max(3.0 * hs_, ne > 0 ? extent_sum / static_cast<double>(ne) : 0.0);
   const SpatialHash grid(lo, hi, cell);
-  std::vector<std::vector<int>> lists(static_cast<std::size_t>(ne));
+  // Per edge: (later edge, distance at the anchor), sorted by edge.
+  std::vector<std::vector<std::pair<int, double>>> lists(static_cast<std::size_t>(ne));
   const double hs = hs_;
-  const bool has_reference = reference_.rows() == num_points_;
   const std::ptrdiff_t nep = static_cast<std::ptrdiff_t>(ne);
 #pragma omp parallel for schedule(dynamic, 64) if (nep > kMinParallel)
   for (std::ptrdiff_t i = 0; i < nep; ++i) {
     const int a0 = edges_(i, 0), a1 = edges_(i, 1);
-    std::vector<int>& out = lists[static_cast<std::size_t>(i)];
+    std::vector<std::pair<int, double>>& out = lists[static_cast<std::size_t>(i)];
     grid.query(lo.row(i).array() - hs, hi.row(i).array() + hs, [&](int e) {
       if (e <= i) return;  // each unordered pair once, listed under its first edge
       const int b0 = edges_(e, 0), b1 = edges_(e, 1);
@@ -206,11 +280,10 @@ void Contact::rebuild_edge_pairs(const Points& anchor) {
       // Edges closer than the edge gap in the reference are a fine patch of
       // one sheet, not two surfaces meeting: left to the node-triangle pairs
       // (docs/design.md section 4.7).
-      if (has_reference && segment_segment_distance(row3(reference_, a0), row3(reference_, a1),
-                                                    row3(reference_, b0), row3(reference_, b1))
-                                   .distance < edge_gap())
+      if (std::binary_search(rest_edge_pairs_.begin(), rest_edge_pairs_.end(),
+                             std::make_pair(static_cast<int>(i), e)))
         return;
-      out.push_back(e);
+      out.emplace_back(e, c.distance);
     });
     std::sort(out.begin(), out.end());
   }
@@ -218,12 +291,15 @@ void Contact::rebuild_edge_pairs(const Points& anchor) {
   for (const auto& l : lists) total += l.size();
   edge_first_.clear();
   edge_second_.clear();
+  edge_anchor_distance_.clear();
   edge_first_.reserve(total);
   edge_second_.reserve(total);
+  edge_anchor_distance_.reserve(total);
   for (std::size_t i = 0; i < lists.size(); ++i)
-    for (int e : lists[i]) {
+    for (const auto& [e, d] : lists[i]) {
       edge_first_.push_back(static_cast<int>(i));
       edge_second_.push_back(e);
+      edge_anchor_distance_.push_back(d);
     }
 }
 
@@ -291,25 +367,45 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
                          double reference_mass) const {
   check_rows(x, "positions");
   check_rows(f, "forces");
-  const std::ptrdiff_t np = static_cast<std::ptrdiff_t>(pair_node_.size());
-  std::vector<PairForce> pf(pair_node_.size());
+  const std::vector<double>& moved = moved_since_anchor(x);
+  const double moved_max = moved_max_;
   const double scale = kc_ * a_ * a_ / hc_;
-#pragma omp parallel for schedule(static) if (np > kMinParallel)
-  for (std::ptrdiff_t q = 0; q < np; ++q) {
-    const std::size_t k = static_cast<std::size_t>(q);
-    PairForce& r = pf[k];
+  // A pair acts only below its contact distance (at most hc for node-triangle
+  // pairs, edge_gap() for edge pairs). Its distance now is at least its
+  // distance at the anchor less the movement of its nodes since (the closest
+  // points are convex combinations of the nodes). So only the pairs whose
+  // anchor distance is below the contact distance plus twice the largest
+  // movement of any node can act: a prefix of the pairs sorted by anchor
+  // distance, short between rebuilds; inside it each pair is tested with its
+  // own nodes' movement before its distance is computed. The pairs left out
+  // would have been inactive, and the active ones are summed in pair order
+  // as before, so the forces are the same bytes. kSkipMargin absorbs the
+  // rounding of the distances.
+  const double skip_nt = hc_ + kSkipMargin * a_, skip_edge = edge_gap() + kSkipMargin * a_;
+  std::vector<int>& hits = hit_scratch_;
+
+  const std::size_t nc = near_prefix(pair_near_, skip_nt + 2.0 * moved_max);
+  // Scratch kept between calls: every entry is written below before it is read.
+  std::vector<PairForce>& pf = pair_scratch_;
+  if (pf.size() < nc) pf.resize(nc);
+  const std::ptrdiff_t npc = static_cast<std::ptrdiff_t>(nc);
+#pragma omp parallel for schedule(static) if (npc > kMinParallel)
+  for (std::ptrdiff_t c = 0; c < npc; ++c) {
+    PairForce& r = pf[static_cast<std::size_t>(c)];
+    const NearPair& p = pair_near_[static_cast<std::size_t>(c)];
+    r.pair = p.pair;
     r.active = false;
-    const int t = pair_tri_[k], n = pair_node_[k];
-    const PairLaw law = pair_law(row3(x, n), row3(x, faces_(t, 0)), row3(x, faces_(t, 1)),
-                                 row3(x, faces_(t, 2)), rest_gap_[k]);
+    const int n = p.nodes[0], va = p.nodes[1], vb = p.nodes[2], vc = p.nodes[3];
+    if (p.distance - (moved[n] + std::max({moved[va], moved[vb], moved[vc]})) > skip_nt) continue;
+    const PairLaw law = pair_law(row3(x, n), row3(x, va), row3(x, vb), row3(x, vc),
+                                 rest_gap_[static_cast<std::size_t>(p.pair)]);
     if (!law.active) continue;
     double stiffness = scale;
     if (mass) {
       // Reduced mass of the node against the closest point of the triangle
       // (force f on the node, -u f, -v f, -w f on the vertices).
-      const double inv_m = 1.0 / mass[n] + law.cp.u * law.cp.u / mass[faces_(t, 0)] +
-                           law.cp.v * law.cp.v / mass[faces_(t, 1)] +
-                           law.cp.w * law.cp.w / mass[faces_(t, 2)];
+      const double inv_m = 1.0 / mass[n] + law.cp.u * law.cp.u / mass[va] +
+                           law.cp.v * law.cp.v / mass[vb] + law.cp.w * law.cp.w / mass[vc];
       stiffness = scale * std::min(1.0, 1.0 / (inv_m * reference_mass));
     }
     r.f = stiffness * law.depth * law.dir;
@@ -318,12 +414,18 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
     r.w = law.cp.w;
     r.active = true;
   }
-  // Fixed sequential order: the sums do not depend on the thread count.
-  for (std::ptrdiff_t q = 0; q < np; ++q) {
-    const PairForce& r = pf[static_cast<std::size_t>(q)];
-    if (!r.active) continue;
-    const int t = pair_tri_[static_cast<std::size_t>(q)];
-    f.row(pair_node_[static_cast<std::size_t>(q)]) += r.f.transpose();
+  // Fixed sequential order, that of the pairs: the sums do not depend on the
+  // thread count.
+  hits.clear();
+  for (std::size_t c = 0; c < nc; ++c)
+    if (pf[c].active) hits.push_back(static_cast<int>(c));
+  std::sort(hits.begin(), hits.end(), [&](int l, int r) {
+    return pf[static_cast<std::size_t>(l)].pair < pf[static_cast<std::size_t>(r)].pair;
+  });
+  for (int c : hits) {
+    const PairForce& r = pf[static_cast<std::size_t>(c)];
+    const int t = pair_tri_[static_cast<std::size_t>(r.pair)];
+    f.row(pair_node_[static_cast<std::size_t>(r.pair)]) += r.f.transpose();
     f.row(faces_(t, 0)) -= r.u * r.f.transpose();
     f.row(faces_(t, 1)) -= r.v * r.f.transpose();
     f.row(faces_(t, 2)) -= r.w * r.f.transpose();
@@ -331,13 +433,20 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
 
   // Edge-edge pairs: the same law between the closest points of two edges,
   // the force split linearly over their end nodes (docs/design.md section 4.7).
-  const std::ptrdiff_t ne = static_cast<std::ptrdiff_t>(edge_first_.size());
-  std::vector<EdgePairForce> ef(edge_first_.size());
-#pragma omp parallel for schedule(static) if (ne > kMinParallel)
-  for (std::ptrdiff_t q = 0; q < ne; ++q) {
-    const std::size_t k = static_cast<std::size_t>(q);
-    EdgePairForce& r = ef[k];
+  const std::size_t nce = near_prefix(edge_near_, skip_edge + 2.0 * moved_max);
+  std::vector<EdgePairForce>& ef = edge_scratch_;
+  if (ef.size() < nce) ef.resize(nce);
+  const std::ptrdiff_t nec = static_cast<std::ptrdiff_t>(nce);
+#pragma omp parallel for schedule(static) if (nec > kMinParallel)
+  for (std::ptrdiff_t c = 0; c < nec; ++c) {
+    EdgePairForce& r = ef[static_cast<std::size_t>(c)];
+    const NearPair& p = edge_near_[static_cast<std::size_t>(c)];
+    r.pair = p.pair;
     r.active = false;
+    const double edges_moved = std::max(moved[p.nodes[0]], moved[p.nodes[1]]) +
+                               std::max(moved[p.nodes[2]], moved[p.nodes[3]]);
+    if (p.distance - edges_moved > skip_edge) continue;
+    const std::size_t k = static_cast<std::size_t>(p.pair);
     const int i = edge_first_[k], e = edge_second_[k];
     const EdgeLaw law = edge_law(x, i, e);
     if (!law.active) continue;
@@ -353,11 +462,16 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
     r.t = law.sc.t;
     r.active = true;
   }
-  for (std::ptrdiff_t q = 0; q < ne; ++q) {
-    const EdgePairForce& r = ef[static_cast<std::size_t>(q)];
-    if (!r.active) continue;
-    const int i = edge_first_[static_cast<std::size_t>(q)],
-              e = edge_second_[static_cast<std::size_t>(q)];
+  hits.clear();
+  for (std::size_t c = 0; c < nce; ++c)
+    if (ef[c].active) hits.push_back(static_cast<int>(c));
+  std::sort(hits.begin(), hits.end(), [&](int l, int r) {
+    return ef[static_cast<std::size_t>(l)].pair < ef[static_cast<std::size_t>(r)].pair;
+  });
+  for (int c : hits) {
+    const EdgePairForce& r = ef[static_cast<std::size_t>(c)];
+    const int i = edge_first_[static_cast<std::size_t>(r.pair)],
+              e = edge_second_[static_cast<std::size_t>(r.pair)];
     f.row(edges_(i, 0)) += (1 - r.s) * r.f.transpose();
     f.row(edges_(i, 1)) += r.s * r.f.transpose();
     f.row(edges_(e, 0)) -= (1 - r.t) * r.f.transpose();
@@ -375,6 +489,21 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
     const double depth = x(node, axis_) - offset_;
     if ((s < 0 && depth > 0.0) || (s > 0 && depth < 0.0)) f(node, axis_) -= depth * k_mid;
   }
+}
+
+const std::vector<double>& Contact::moved_since_anchor(const Points& x) const {
+  std::vector<double>& moved = moved_scratch_;
+  // Only surface rows are read (every pair's nodes are surface nodes).
+  moved.resize(static_cast<std::size_t>(num_points_));
+  moved_max_ = 0.0;
+  // Without an anchor there are no pairs to skip.
+  if (anchor_.rows() != num_points_) return moved;
+  for (int n : surface_nodes_) {
+    const double d = (x.row(n) - anchor_.row(n)).norm();
+    moved[static_cast<std::size_t>(n)] = d;
+    moved_max_ = std::max(moved_max_, d);
+  }
+  return moved;
 }
 
 std::size_t Contact::active_pairs(const Points& x) const {

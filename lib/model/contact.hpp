@@ -62,6 +62,7 @@
 // rebuild(stored anchor) after a restart reproduces the run exactly.
 #pragma once
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "mesh/edge_topology.hpp"
@@ -108,7 +109,8 @@ class Contact {
   const Points& anchor() const { return anchor_; }
   // ADDS contact and midplane forces at positions x (#V x 3) to f (#V x 3).
   // Deterministic for any thread count. Throws Error if x or f has the wrong
-  // number of rows.
+  // number of rows. Not reentrant: one call at a time per Contact (scratch
+  // buffers, see below).
   void add_forces(const Points& x, Points& f) const;
   // The same with every pair's stiffness scaled by min(1, m_pair / reference_mass),
   // m_pair the reduced mass 1 / (1/m_node + u^2/m_a + v^2/m_b + w^2/m_c) of
@@ -174,6 +176,45 @@ class Contact {
   void rebuild_edge_pairs(const Points& anchor);
   void add_forces(const Points& x, Points& f, const double* mass, double reference_mass) const;
   void check_rows(const Points& m, const char* what) const;
+  // #V: distance of each surface node of x from its anchor position (other
+  // rows unspecified; nothing before the first rebuild, when there are no
+  // pairs), and their maximum in moved_max_. Returns moved_scratch_.
+  const std::vector<double>& moved_since_anchor(const Points& x) const;
+  // A listed pair with what the skip test of add_forces reads, packed so that
+  // the test scans memory in order: its distance at the anchor, its index,
+  // and its nodes (node-triangle: node, then the triangle's three; edge pair:
+  // the first edge's two, then the second's).
+  struct NearPair {
+    double distance;
+    int pair;
+    int nodes[4];
+  };
+  // Node-triangle pair closer than hc in the reference positions, and its
+  // distance there (its rest gap); ordered by (node, tri).
+  struct RestPair {
+    int node, tri;
+    double distance;
+    bool operator<(const RestPair& o) const {
+      return node < o.node || (node == o.node && tri < o.tri);
+    }
+  };
+  // Fills rest_pairs_ and rest_edge_pairs_ from reference_ (constructor).
+  void find_rest_pairs();
+  // Number of entries of near (sorted by distance) with distance <= d.
+  static std::size_t near_prefix(const std::vector<NearPair>& near, double d);
+  struct PairForce {
+    Eigen::Vector3d f;  // force on the node; the triangle gets -f split by u, v, w
+    double u, v, w;
+    int pair;  // index of the node-triangle pair
+    bool active;
+  };
+  // Force on the first edge, split (1 - s, s); the second gets -f by (1 - t, t).
+  struct EdgePairForce {
+    Eigen::Vector3d f;
+    double s, t;
+    int pair;  // index of the edge pair
+    bool active;
+  };
 
   Tris faces_;
   Eigen::Index num_points_;
@@ -187,8 +228,25 @@ class Contact {
   Points anchor_;
   std::vector<int> pair_node_, pair_tri_;
   std::vector<double> rest_gap_;
+  std::vector<double> pair_anchor_distance_;  // per node-triangle pair: distance at the anchor
   Edges edges_;
   std::vector<int> edge_first_, edge_second_;
+  std::vector<double> edge_anchor_distance_;  // per edge pair: distance at the anchor
+  // Per-call scratch of add_forces, kept so that a step allocates and zeroes
+  // nothing (the edge pairs of a folded brain are megabytes): add_forces is
+  // therefore not to be called concurrently on one Contact.
+  mutable std::vector<PairForce> pair_scratch_;
+  mutable std::vector<EdgePairForce> edge_scratch_;
+  mutable std::vector<double> moved_scratch_;
+  mutable double moved_max_ = 0.0;
+  mutable std::vector<int> hit_scratch_;
+  // Pairs touching at rest (reference positions), found once: node-triangle
+  // pairs closer than hc with their distance, sorted; edge pairs (rows of
+  // edges_, first < second) closer than edge_gap(), sorted.
+  std::vector<RestPair> rest_pairs_;
+  std::vector<std::pair<int, int>> rest_edge_pairs_;
+  // The pairs sorted by (anchor distance, index), for the prefix of add_forces.
+  std::vector<NearPair> pair_near_, edge_near_;
 };
 
 }  // namespace foldkit
