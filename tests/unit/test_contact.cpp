@@ -909,3 +909,55 @@ TEST(Contact, EdgePairForcesAreSameBytesForAnyThreadCountAndRestart) {
   EXPECT_EQ(a1, a3);
   EXPECT_EQ(0, std::memcmp(F1.data(), F3.data(), sizeof(double) * F1.size()));
 }
+
+// Largest |entry| (a plain loop: Eigen's AVX-512 reduction trips GCC 12's
+// -Wmaybe-uninitialized).
+static double max_abs(const Points& m) {
+  double r = 0.0;
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index k = 0; k < m.cols(); ++k) r = std::max(r, std::abs(m(i, k)));
+  return r;
+}
+
+// add_forces skips the pairs that cannot have come within their contact
+// distance since the anchor (docs/design.md section 4.7); a contact rebuilt
+// at the current positions evaluates every pair afresh. Lists are sorted by
+// pair in both, so the active pairs are summed in the same order and the
+// forces must be the same bytes, with and without the mass scaling.
+TEST(Contact, SkippedPairsChangeNoForceAgainstAFreshRebuild) {
+  const MassedSheets s = massed_sheets(14, 11u);
+  const Eigen::Index n_lower = 14 * 14;
+  // Anchor and reference: the upper sheet 0.3 a higher (gap about 0.45 a:
+  // listed, nothing closer than hc).
+  Points apart = s.x;
+  for (Eigen::Index i = n_lower; i < s.x.rows(); ++i) apart(i, 2) += 0.3 * s.a;
+  // Now: the sheets as made (gap about 0.15 a), half the upper sheet pressed
+  // 0.08 a further down, every node jittered, so nodes moved by different
+  // amounts and both kinds of pair act.
+  Points y = s.x;
+  std::mt19937 rng(5u);
+  std::uniform_real_distribution<double> u(-0.02, 0.02);
+  for (Eigen::Index i = 0; i < y.rows(); ++i) {
+    for (int k = 0; k < 3; ++k) y(i, k) += s.a * u(rng);
+    if (i >= n_lower && y(i, 0) < 7 * s.a) y(i, 2) -= 0.08 * s.a;
+  }
+  Contact anchored(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, apart);
+  anchored.rebuild(apart);
+  Contact fresh(s.faces, s.x.rows(), s.a, 5.0, 1, 0, 0.0, apart);
+  fresh.rebuild(y);
+  ASSERT_GT(anchored.loaded_pairs(y), 20u);
+  ASSERT_GT(anchored.loaded_edge_pairs(y), 5u);
+  Points f1 = Points::Zero(y.rows(), 3), f2 = Points::Zero(y.rows(), 3);
+  anchored.add_forces(y, f1);
+  fresh.add_forces(y, f2);
+  EXPECT_GT(max_abs(f1), 0.0);
+  EXPECT_TRUE(f1 == f2) << "largest difference " << max_abs(f1 - f2);
+  Points g1 = Points::Zero(y.rows(), 3), g2 = Points::Zero(y.rows(), 3);
+  anchored.add_forces(y, g1, s.mass, s.m_ref);
+  fresh.add_forces(y, g2, s.mass, s.m_ref);
+  EXPECT_TRUE(g1 == g2) << "largest difference " << max_abs(g1 - g2);
+  // Called again at the anchor itself (no movement), nothing acts.
+  Points h = Points::Zero(y.rows(), 3);
+  anchored.add_forces(apart, h);
+  EXPECT_EQ(max_abs(h), 0.0);
+}
