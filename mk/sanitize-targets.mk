@@ -13,21 +13,16 @@ test-asan-unit:
 	@BUILD=build-asan tests/run.sh unit
 
 # The ThreadSanitizer build holds grow and spangy only, linked from the
-# library files they use (no CGAL, whose compile under clang and TSan is the
-# longest of all and runs no threads of ours); the inputs of the check are
-# made with the release tools in build/bin.
-TSAN_LIB_SRC := $(addprefix lib/, core/atomic_file.cpp core/progress.cpp core/text_tokens.cpp \
-  io/base64.cpp io/eigenpairs_file.cpp io/format_freesurfer.cpp io/format_gifti.cpp \
-  io/format_netgen.cpp io/format_off.cpp io/format_stl.cpp io/format_vtk.cpp io/format_vtu.cpp \
-  io/mesh_io.cpp io/state_io.cpp io/xml_scan.cpp io/zlib_codec.cpp mesh/boundary.cpp \
-  mesh/edge_topology.cpp mesh/incidence.cpp mesh/mesh.cpp mesh/node_order.cpp mesh/orientation.cpp \
-  mesh/spatial_hash.cpp mesh/surface_check.cpp mesh/surface_measures.cpp model/contact.cpp \
-  model/elastic_body.cpp model/grow_report.cpp model/growth_schedule.cpp model/param_merge.cpp \
-  model/simulation.cpp model/stability_check.cpp model/tet_mechanics.cpp model/tet_stability.cpp \
-  spectral/arpack_blas.cpp spectral/eigen_solve.cpp spectral/laplace_beltrami.cpp \
-  spectral/mean_curvature.cpp spectral/pinch_check.cpp spectral/process_pool.cpp \
-  spectral/spangy_memory.cpp spectral/spangy_report.cpp spectral/sparse_ldlt.cpp \
-  spectral/spectrum_bands.cpp measure/zscore_clip.cpp)
+# library files they use: the closure of their includes
+# (scripts/lib-sources.sh, as make demo does), so a file they come to use is
+# in without editing a list here, and CGAL (whose compile under clang and
+# TSan is the longest of all and runs no threads of ours) stays out. Computed
+# in the thread build only (the script takes seconds). The inputs of the
+# check are made with the release tools in build/bin.
+TSAN_TOOLS := grow spangy
+ifeq ($(SANITIZE),thread)
+  TSAN_LIB_SRC := $(shell scripts/lib-sources.sh $(TSAN_TOOLS:%=tools/%.cpp))
+endif
 TSAN_LIBA := $(BUILD)/libfoldkit-tsan.a
 
 $(TSAN_LIBA): $(TSAN_LIB_SRC:%.cpp=$(BUILD)/%.o)
@@ -37,7 +32,7 @@ $(BUILD)/tsan-bin/%: $(BUILD)/tools/%.o $(MAIN_OBJ) $(TSAN_LIBA)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $< $(MAIN_OBJ) $(TSAN_LIBA) $(LDLIBS) -o $@
 
-tsan-build: $(BUILD)/tsan-bin/grow $(BUILD)/tsan-bin/spangy
+tsan-build: $(TSAN_TOOLS:%=$(BUILD)/tsan-bin/%)
 
 test-tsan:
 	@$(MAKE) --no-print-directory SANITIZE=thread -j$(JOBS) tsan-build

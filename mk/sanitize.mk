@@ -20,9 +20,12 @@ ifneq ($(SANITIZE),)
     ifeq ($(origin CXX),default)
       CXX := clang++
     endif
+    # The sources' GCC-only pragmas (-Wmaybe-uninitialized around Eigen's
+    # AVX-512 code) are unknown to clang; it would warn of each.
+    SAN_WARN := -Wno-unknown-warning-option
   endif
   # -O1 keeps the suite's run time reasonable and the stacks readable; every
   # finding aborts (no recovery), so a test that trips one fails.
   OPT ?= -O1 -g -fno-omit-frame-pointer -march=native -DNDEBUG \
-         -fsanitize=$(SANITIZE) -fno-sanitize-recover=all
+         -fsanitize=$(SANITIZE) -fno-sanitize-recover=all $(SAN_WARN)
 endif

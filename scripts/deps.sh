@@ -30,7 +30,7 @@ test_pkgs=(
   python3-nibabel    # tests only: reads our GIFTI, writes FreeSurfer surfaces for our readers
   python3-vtk9       # tests only: reads our .pvd/.vtu time series (tests/cli/paraview_series.sh)
   clang libclang-rt-14-dev  # tests only: libFuzzer targets (make fuzz, tests/run.sh) and TSan
-  libomp-dev         # tests only: LLVM's OpenMP with its Archer tool for make test-tsan
+  libomp-dev         # tests only: LLVM's OpenMP for make test-tsan (pulls libomp-14-dev: libarcher.so, and libomp5-14)
 )
 [ "${1:-}" = test ] && pkgs+=("${test_pkgs[@]}")
 missing=()

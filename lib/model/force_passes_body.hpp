@@ -92,7 +92,11 @@ inline double inverse_cbrt_v(double J) {
 }
 
 // Pass 1 (tets): current and grown reference volumes, gm; adds the
-// inverted tets to `inverted`. Called inside the parallel region.
+// inverted tets to `inverted` (shared by the team). Called inside the
+// parallel region. Each thread sums its own count and adds it atomically:
+// a reduction clause on the reference parameter of this orphaned loop is
+// refused by clang ("reduction variable must be shared"), which the
+// ThreadSanitizer build uses; an integer sum is the same in any order.
 inline void tet_volumes(const ForcePass& c, long& inverted) {
   const double* xp = c.x;
   const int* tp = c.nodes;
@@ -101,7 +105,8 @@ inline void tet_volumes(const ForcePass& c, long& inverted) {
   const double H_inv = c.H_inv, amp = c.amp;
   const int nt = c.nt, nb = c.nb;
   const bool iso = c.iso;
-#pragma omp for schedule(dynamic, kChunk / kBlock) reduction(+ : inverted)
+  long mine = 0;
+#pragma omp for schedule(dynamic, kChunk / kBlock)
   for (int b = 0; b < nb; ++b) {
     const int e0 = b * kBlock;
     long inv = 0;
@@ -127,8 +132,10 @@ inline void tet_volumes(const ForcePass& c, long& inverted) {
         inv += (!(det > 0.0) && e < nt) ? 1 : 0;
       }
     }
-    inverted += inv;
+    mine += inv;
   }
+#pragma omp atomic
+  inverted += mine;
 }
 
 // Pass 2 (nodes): nodal volume ratios J_n and grown reference volumes Vn0.
