@@ -55,7 +55,19 @@ with open('wide.csv', 'w') as f:
     for ga, v, b in [(22, 58.1, 59.0), (26, 120.3, 74.8), (30, 201.4, 88.5), (34, 301.6, 99.9)]:
         f.write(','.join([str(ga), str(v), str(b)] + ['0'] * 1000000) + '\n')
 PY
-limit() { (ulimit -v 1048576 -t 20 && exec timeout 300 "$@"); }  # 1 GiB, 20 s of CPU
+# 1 GiB, 20 s of CPU. An AddressSanitizer build (make test SANITIZE=...)
+# reserves terabytes of address space for its shadow memory, so ulimit -v
+# would stop it at start-up: its allocator gets the 1 GiB instead (any one
+# allocation; beyond it, new throws std::bad_alloc as under ulimit -v).
+# grep reads all of ldd's output: with pipefail, grep -q could end ldd by SIGPIPE.
+limit() {
+  if ldd "$1" 2>/dev/null | grep libasan >/dev/null; then
+    (ulimit -t 20 && ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=1024:allocator_may_return_null=1" \
+      exec timeout 300 "$@")
+  else
+    (ulimit -v 1048576 -t 20 && exec timeout 300 "$@")
+  fi
+}
 "$BIN/mesh-convert" -q good.vtu -o good.vtk || fail "the hand-written VTU itself does not read"
 expect_error 1 "bomb.vtu.*inflates to more than the expected 96 bytes" -- limit "$BIN/mesh-convert" bomb.vtu -o x.vtk
 expect_error 1 "deep.vtu" -- limit "$BIN/mesh-convert" deep.vtu -o x.vtk

@@ -24,7 +24,12 @@ grep -q "default 80% of the physical memory" help.txt || fail "--help lacks the 
 # Lanczos basis held by a second worker, while %M sees one process (the
 # parent, during the copy-out, or a worker, holding the parent's pages plus
 # one basis): %M <= estimate is the relation, within the same factor 2.
-if [ -x /usr/bin/time ]; then
+# Under AddressSanitizer (make test SANITIZE=...) the resident set holds its
+# shadow memory, redzones and quarantine too (4.4x the estimate measured):
+# nothing the estimate models, so the comparison is skipped there.
+if ldd "$BIN/spangy" 2>/dev/null | grep libasan >/dev/null; then
+  echo "note: AddressSanitizer build, estimate-vs-RSS check skipped"
+elif [ -x /usr/bin/time ]; then
   "$BIN/shape-gen" icosphere --subdivisions 5 -o ico5.off -q
   for t in 1 2; do
     /usr/bin/time -f %M -o rss$t.txt "$BIN/spangy" ico5.off --eigenpairs 200 --threads $t -q \
