@@ -19,6 +19,20 @@ namespace {
 // Below this many items a parallel region costs more than it saves.
 constexpr std::ptrdiff_t kMinParallel = 512;
 
+// hits: the indices c < n of the active entries of scratch (PairForce or
+// EdgePairForce), ordered by their pair index, the order the forces are
+// summed in whatever the thread count.
+template <class PairResult>
+void active_in_pair_order(const std::vector<PairResult>& scratch, std::size_t n,
+                          std::vector<int>& hits) {
+  hits.clear();
+  for (std::size_t c = 0; c < n; ++c)
+    if (scratch[c].active) hits.push_back(static_cast<int>(c));
+  std::sort(hits.begin(), hits.end(), [&](int l, int r) {
+    return scratch[static_cast<std::size_t>(l)].pair < scratch[static_cast<std::size_t>(r)].pair;
+  });
+}
+
 // Margin, in units of a, of the skip test in add_forces: far above the
 // rounding of distances between points of size 1 (1e-16), far below any
 // penetration that produces a force worth having.
@@ -416,12 +430,7 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
   }
   // Fixed sequential order, that of the pairs: the sums do not depend on the
   // thread count.
-  hits.clear();
-  for (std::size_t c = 0; c < nc; ++c)
-    if (pf[c].active) hits.push_back(static_cast<int>(c));
-  std::sort(hits.begin(), hits.end(), [&](int l, int r) {
-    return pf[static_cast<std::size_t>(l)].pair < pf[static_cast<std::size_t>(r)].pair;
-  });
+  active_in_pair_order(pf, nc, hits);
   for (int c : hits) {
     const PairForce& r = pf[static_cast<std::size_t>(c)];
     const int t = pair_tri_[static_cast<std::size_t>(r.pair)];
@@ -462,12 +471,7 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
     r.t = law.sc.t;
     r.active = true;
   }
-  hits.clear();
-  for (std::size_t c = 0; c < nce; ++c)
-    if (ef[c].active) hits.push_back(static_cast<int>(c));
-  std::sort(hits.begin(), hits.end(), [&](int l, int r) {
-    return ef[static_cast<std::size_t>(l)].pair < ef[static_cast<std::size_t>(r)].pair;
-  });
+  active_in_pair_order(ef, nce, hits);
   for (int c : hits) {
     const EdgePairForce& r = ef[static_cast<std::size_t>(c)];
     const int i = edge_first_[static_cast<std::size_t>(r.pair)],
