@@ -20,7 +20,7 @@ head -c 8 r1/volume.png | od -An -tx1 | grep -q "89 50 4e 47" || fail "volume.pn
 grep -q '"volume_fit"' r1/volume_fit.json || fail "volume_fit.json lacks volume_fit"
 
 # A second make does nothing (only the phony 'all' prints the table).
-demo_pipeline w1 r1 -n > again.txt 2>&1
+demo_pipeline w1 r1 -n > again.txt 2>&1 || { cat again.txt; fail "make -n on the finished run failed"; }
 if grep -E "$BIN/" again.txt; then fail "second make would run tools again"; fi
 
 # A longer GA list on a finished run builds just the new state and the
