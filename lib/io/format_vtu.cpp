@@ -266,10 +266,21 @@ struct Decoded {
 };
 
 std::uint64_t read_header_int(ByteSource& src, const Context& ctx) {
-  std::uint8_t b[8];
-  src.read(b, static_cast<std::size_t>(ctx.header_size));
-  TypeInfo ti{ctx.header_size, false, false};
-  return static_cast<std::uint64_t>(scalar_at(b, ti, ctx.swap));
+  // Assembled as an integer, not through scalar_at's double: a UInt64 header
+  // near 2^64 rounds to 2^64 as a double, and converting that back to an
+  // integer is undefined behaviour (a fuzz finding).
+  const std::size_t n = static_cast<std::size_t>(ctx.header_size);
+  std::uint8_t raw[8], b[8];
+  src.read(raw, n);
+  for (std::size_t i = 0; i < n; ++i) b[i] = ctx.swap ? raw[n - 1 - i] : raw[i];
+  if (n == 4) {
+    std::uint32_t u;
+    std::memcpy(&u, b, 4);
+    return u;
+  }
+  std::uint64_t u;
+  std::memcpy(&u, b, 8);
+  return u;
 }
 
 std::vector<std::uint8_t> read_binary_payload(ByteSource& src, const Context& ctx) {

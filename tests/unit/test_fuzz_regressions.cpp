@@ -168,3 +168,40 @@ TEST(FuzzRegressions, GiftiBadCharacterReference) {
   for (const char* ref : {"&#x;", "&#;", "&#12a;", "&#x110000;", "&#99999999999999999999999;"})
     expect_refused(gifti_format(), head + ref + "\"></GIFTI>", "bad character reference");
 }
+
+// fuzz_vtu, campaign (UBSan build, after 1,682,727 executions): a UInt64
+// block header of all ones went through a double (2^64 after rounding) and
+// back to uint64_t, which is undefined behaviour (UBSan: "1.84467e+19 is
+// outside the range of representable values"). Header integers are now
+// assembled as integers. The input is damaged elsewhere too and must be
+// refused with a foldkit Error; the undefined conversion itself is what the
+// UBSan run of this test (make test-asan-unit, CI) catches.
+TEST(FuzzRegressions, VtuHeaderNear2To64) {
+  const std::string crash = bytes_of(
+      "PD94bWwgdmVyc2lvbj0iMS4wIj8+CjxWVEtGaWxlIHR5cGU9IlVuc3RydWN0dXJlZEdyaWQiIHZlcnNpb249IjEuMCIg"
+      "Ynl0ZV9vcmRlcj0iTGl0dGxlRW5kaWFuIiBoZWFkZXJfdHlwZT0iVUludDY0IiBjb21wcmVzc29yPSJ2dGtaTGliRGF0"
+      "YUNvbXByZXNzb3IiCiAgZm9sZGtpdF92ZXJzaW9uPSJiYjcyMDNjLWRpcnR5IiBmb2xka2l0X2NvbW1hbmRfbGluZT0i"
+      "Ij4KICA8VW5zdHJ1Y3R1cmVkR3JpZD4KICAgIDxGaWVsZERhdGE+CiAgICAgIDxEYXRhQXJyYXkgdHlwZT0iRmxvYXQ2"
+      "NCIgTmFtZT0iR0EiIE51bWJlck9mVHVwbGVzPSIxIiBmb3JtYXQ9ImJpbmFyeSI+CiAgICAgICAgQVFBQUFBQUFBQUFB"
+      "Z0FBQUFBQUFBQWdBQUFBQUFBQUFEUUFBQUFBQUFBQT1lSnhqWUFBQk93Y0FBTVFBZnc9PQogICAgICA8L0RhdGFBcnJh"
+      "eT4KICAgICAgPERhdGFBcnJheSB0eXBlPSJGbG9hdDY0IiBOYW1lPSJUaW1lVmFsdWUiIE51bWJlck9mVHVwbGVzPSIx"
+      "IiBmb3JtYXQ9ImJpbmFyeSI+CiAgICAgICAgQVFBQUFBQUFBQUFBZ0FBQUFBQUFBQWdBQUFBQUFBQUFEUUFBQUFBQUFB"
+      "QT1lSnhqWUFBQk93Y0FBTVFBZnc9PQogICAgICA8L0RhdGFBcnJheT4KICAgIDwvRmllbGREYXRhPgogICAgPFBpZWNl"
+      "IE51bWJlck9mUG9pbnRzPSIxMiIgTnVtYmVyT2ZDZWxscz0iMjAiPgogICAgICA8UG9pbnREYXRhPgogICAgICAgIDxE"
+      "YXRhQXJyYXkgdHlwZT0iRmxvYXQ2NCIgTmFhdD0iYmluYXJ5Ij4KICAgICAgICAgIEFRQUFBQUFBQUFBQWdBQUFGSUFB"
+      "MD0KICAgICAgICA8L0RhdGFBcnJheT4KICAgICAgPC9Qb2ludERhdGE+CiAgICAgIDxQb2ludHM+CiAgICAgICAgPERh"
+      "dGFBcnJheSB0eXBlPSJGbG9hdDY0IiBOYW1lPSJQb2ludHMiIE51bWJlck9mQ29tcG9uZW50cz0iMyIgZm9ybWF0PSJi"
+      "aW5hcnkiPgogICAgICAgICAgQVFBQUFBQUFBQUFBZ0FBQUFBQUFBQ0FCQUFBQUFBQUFOZ0FBQUFBQUFBQT1lSnpqRFY3"
+      "SWUrclNnLzFQbWQyNE95eGUyek5BQVM5RTNCNkhPRXo5Zmh6cTRlSTQ5RkhOSGdMNmNObURiaDVPZXdEdUIxa1IKICAg"
+      "ICAgICA8L0RhdGFBcnJheT4KICAgICAgPC9Qb2ludHM+CiAgICAgIDxDZWxscz4KIDxEYXRhQXJyYXkgdHlwZT0iSW50"
+      "NjQiIE5hbWU9ImNvbm5lY3Rpdml0eSIgZm9ybWF0PSJiaW5hcnkiPgogICAgLy8vLy8vLy8vLy8vLy8vLy8vL3lwZT0i"
+      "VUludDgiIE5hbWU9InR5cGVzIiBmb3JtYXQ9KmJpbmFyeSI+CiAgICAgICAgICBBUUFBQUFBQUFBQUFnQUFBQUFBQUFC"
+      "UUFBQUFBQUFBQUN3QUFBQUFBQUFBPWVKeGpaY1VFQUFRdUFHVT0KICAgICAgICA8L0RhdGFBcnJheT4KICAgICAgPC9D"
+      "ZWxscz4KICAgIDwvUGllY2U+CiAgPC9VbnN0cnVjdHVyZWRHcmlkPgo8L1ZUS0ZpbGU+Cg==");
+  try {
+    Mesh m = vtu_format().read(crash, "regression");
+    ADD_FAILURE() << "vtu accepted the input (" << m.num_points() << " points)";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("base64"), std::string::npos) << e.what();
+  }
+}
