@@ -12,6 +12,7 @@
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "model/onset_curve.hpp"
 #include "model/slab_onset.hpp"
 #include "model/slab_scene.hpp"
 
@@ -19,7 +20,7 @@ namespace foldkit::cli {
 
 namespace {
 struct Options {
-  std::string output, summary;
+  std::string output, summary, scan_csv;
   double ratio = 10, h = 0.04, depth = 1.0, bulk = 5.0, dt_scale = 2.0, duration = 3, ramp = 0.02,
          tol = 2e-3;
   int film_layers = 4, cells = 8, max_evals = 10;
@@ -34,6 +35,108 @@ struct Options {
 double ebar(double mu, double K) {
   const double nu = (3 * K - 2 * mu) / (2 * (3 * K + mu));
   return 2 * mu / (1 - nu);
+}
+
+// The summary JSON of a scan: the lowest point and a parabola through it and
+// its neighbours, the theory-shaped fit, the predictions and the errors.
+void write_summary(const std::vector<double>& lam, const std::vector<double>& eps, double eps_ps,
+                   double lam_ps, double eps_inc, double lam_inc, long total_steps,
+                   double total_cpu) {
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < eps.size(); ++i)
+    if (eps[i] < eps[k]) k = i;
+  double lmin = lam[k], emin = eps[k];
+  bool interior = k > 0 && k + 1 < eps.size();
+  if (interior) {
+    const double x0 = lam[k - 1], x1 = lam[k], x2 = lam[k + 1];
+    const double y0 = eps[k - 1], y1 = eps[k], y2 = eps[k + 1];
+    const double d0 = (y1 - y0) / (x1 - x0), d1 = (y2 - y1) / (x2 - x1);
+    const double a2 = (d1 - d0) / (x2 - x0);
+    if (a2 > 0) {
+      lmin = 0.5 * (x0 + x1) - d0 / (2 * a2);
+      emin = y1 + d0 * (lmin - x1) + a2 * (lmin - x0) * (lmin - x1);
+    }
+  }
+  nlohmann::ordered_json j;
+  j["element"] = opt.element;
+  j["ratio"] = opt.ratio;
+  j["film_layers"] = opt.film_layers;
+  j["cells_x"] = opt.cells;
+  j["depth"] = opt.depth;
+  j["sharp_film"] = !opt.smooth;
+  j["onset_strain"] = emin;
+  j["wavelength"] = lmin;
+  j["minimum_interior"] = interior;
+  j["predicted_onset_plane_strain"] = eps_ps;
+  j["predicted_wavelength_plane_strain"] = lam_ps;
+  j["predicted_onset_incompressible"] = eps_inc;
+  j["predicted_wavelength_incompressible"] = lam_inc;
+  j["onset_error"] = emin / eps_ps - 1;
+  j["wavelength_error"] = lmin / lam_ps - 1;
+  // The theory's curve shape fitted to every scanned wavelength
+  // (model/onset_curve.hpp), and the wavelength predicted for the grown
+  // film's natural thickness h / (1 - eps): growth is not strain, so the
+  // stress-free film that wrinkles is that thick (docs/design.md section 6.4).
+  j["fit"] = nullptr;
+  if (eps.size() >= 2) {
+    try {
+      const OnsetCurveFit f = fit_onset_curve(lam, eps);
+      const double lam_grown = lam_ps / (1 - f.onset);
+      j["fit"] = {{"onset_strain", f.onset},
+                  {"wavelength", f.wavelength},
+                  {"rms_residual", f.rms_residual},
+                  {"minimum_inside", f.minimum_inside},
+                  {"onset_error", f.onset / eps_ps - 1},
+                  {"wavelength_error", f.wavelength / lam_ps - 1},
+                  {"predicted_wavelength_grown_film", lam_grown},
+                  {"wavelength_error_grown_film", f.wavelength / lam_grown - 1}};
+    } catch (const Error& e) {
+      warn(std::string(e.what()));
+    }
+  }
+  j["steps"] = total_steps;
+  j["cpu_s"] = total_cpu;
+  write_file_atomic(opt.summary, j.dump(2) + "\n");
+}
+
+// The lambda and onset_strain columns of a scan CSV ('#' lines skipped).
+void read_scan_csv(const std::string& path, std::vector<double>* lam, std::vector<double>* eps) {
+  std::istringstream in(read_file(path));
+  std::string line;
+  int lineno = 0, cl = -1, ce = -1;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    if (cl < 0) {
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i] == "lambda") cl = static_cast<int>(i);
+        if (cells[i] == "onset_strain") ce = static_cast<int>(i);
+      }
+      if (cl < 0 || ce < 0)
+        throw Error(path + ":" + std::to_string(lineno) +
+                    ": header must name the columns lambda and onset_strain");
+      continue;
+    }
+    const auto num = [&](int col) {
+      const std::string c = static_cast<std::size_t>(col) < cells.size() ? cells[col] : "";
+      std::size_t used = 0;
+      double v = 0;
+      try {
+        v = std::stod(c, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != c.size() || !std::isfinite(v))
+        throw Error(path + ":" + std::to_string(lineno) + ": '" + c + "' is not a number");
+      return v;
+    };
+    lam->push_back(num(cl));
+    eps->push_back(num(ce));
+  }
+  if (cl < 0) throw Error(path + ": empty scan (no header)");
 }
 }  // namespace
 
@@ -55,7 +158,8 @@ ToolSpec spec() {
 }
 
 void usage(App& app) {
-  add_output(app, "-o,--output", opt.output, "CSV: one row per wavelength")->required();
+  add_output(app, "-o,--output", opt.output,
+             "CSV: one row per wavelength (required unless --scan-csv)");
   add_output(app, "--summary", opt.summary, "JSON summary");
   app.add_option("--ratio", opt.ratio, "film / substrate shear modulus mu_f / mu_s")
       ->check(PositiveNumber)
@@ -103,6 +207,9 @@ void usage(App& app) {
   app.add_option("--strain-bracket", opt.bracket,
                  "first two strains (default 0.9 and 1.3 times the plane-strain prediction)")
       ->expected(2);
+  app.add_option("--scan-csv", opt.scan_csv,
+                 "no runs: write --summary for the wavelengths and onsets of this CSV, written "
+                 "by an earlier slab-onset with the same --ratio --film-thickness --bulk");
   app.add_option("--rates-at", opt.rates_at,
                  "no root search: one row per wavelength and strain with the mode's growth rate "
                  "(CSV lambda, strain, rate, c1, steps)");
@@ -118,6 +225,14 @@ void run() {
   const double b0 = opt.bracket.size() == 2 ? opt.bracket[0] : 0.9 * eps_ps;
   const double b1 = opt.bracket.size() == 2 ? opt.bracket[1] : 1.3 * eps_ps;
   if (!(b0 < b1 && b0 > 0 && b1 < 1)) throw Error("strain bracket must satisfy 0 < lo < hi < 1");
+  if (!opt.scan_csv.empty()) {
+    if (opt.summary.empty()) throw UsageError("--scan-csv needs --summary");
+    std::vector<double> lam, eps;
+    read_scan_csv(opt.scan_csv, &lam, &eps);
+    write_summary(lam, eps, eps_ps, lam_ps, eps_inc, lam_inc, 0, 0);
+    return;
+  }
+  if (opt.output.empty()) throw UsageError("--output is required");
   ModelParams p;
   p.mu_grey = 1.0;
   p.mu_white = mus;
@@ -191,41 +306,7 @@ void run() {
   }
   write_file_atomic(opt.output, csv);
   if (opt.summary.empty() || !opt.rates_at.empty()) return;
-  // The lowest point and a parabola through it and its neighbours.
-  std::size_t k = 0;
-  for (std::size_t i = 1; i < eps.size(); ++i)
-    if (eps[i] < eps[k]) k = i;
-  double lmin = lam[k], emin = eps[k];
-  bool interior = k > 0 && k + 1 < eps.size();
-  if (interior) {
-    const double x0 = lam[k - 1], x1 = lam[k], x2 = lam[k + 1];
-    const double y0 = eps[k - 1], y1 = eps[k], y2 = eps[k + 1];
-    const double d0 = (y1 - y0) / (x1 - x0), d1 = (y2 - y1) / (x2 - x1);
-    const double a2 = (d1 - d0) / (x2 - x0);
-    if (a2 > 0) {
-      lmin = 0.5 * (x0 + x1) - d0 / (2 * a2);
-      emin = y1 + d0 * (lmin - x1) + a2 * (lmin - x0) * (lmin - x1);
-    }
-  }
-  nlohmann::ordered_json j;
-  j["element"] = opt.element;
-  j["ratio"] = opt.ratio;
-  j["film_layers"] = opt.film_layers;
-  j["cells_x"] = opt.cells;
-  j["depth"] = opt.depth;
-  j["sharp_film"] = !opt.smooth;
-  j["onset_strain"] = emin;
-  j["wavelength"] = lmin;
-  j["minimum_interior"] = interior;
-  j["predicted_onset_plane_strain"] = eps_ps;
-  j["predicted_wavelength_plane_strain"] = lam_ps;
-  j["predicted_onset_incompressible"] = eps_inc;
-  j["predicted_wavelength_incompressible"] = lam_inc;
-  j["onset_error"] = emin / eps_ps - 1;
-  j["wavelength_error"] = lmin / lam_ps - 1;
-  j["steps"] = total_steps;
-  j["cpu_s"] = total_cpu;
-  write_file_atomic(opt.summary, j.dump(2) + "\n");
+  write_summary(lam, eps, eps_ps, lam_ps, eps_inc, lam_inc, total_steps, total_cpu);
 }
 
 }  // namespace foldkit::cli
