@@ -15,9 +15,19 @@ include pipelines/common.mk
 PIPELINE := convergence
 .DEFAULT_GOAL := all
 
+# SET=fine: the issue-13 ladder instead of the issue-7 grid: finer spacings
+# at the largest step the grid justifies (dt-scale 3, with grow's adaptive
+# sub-steps where a fold snaps through), and the two finest dt-scale 1
+# meshes to check that step; results in results/convergence/fine.
+SET ?= grid
+ifeq ($(SET),fine)
+W ?= build/work/convergence-fine
+R ?= results/convergence/fine
+else
 W ?= build/work/convergence
-include pipelines/lock.mk
 R ?= results/convergence
+endif
+include pipelines/lock.mk
 Q := --quiet --force --threads 1
 SPANGY_OPTS ?= --eigenpairs 1500
 COLLECT := pipelines/convergence/collect.sh
@@ -37,10 +47,19 @@ VARY_SPACING ?= 0.05
 FAILED     ?= H2.48_s0.022
 FINE_EXTRA ?= H2.48_s0.022_dt0.5
 ladder_cases = $(foreach s,$(LADDER_$(1)),H$(1)_s$(s))
+FINE_DT ?= 3
+FINE_LADDER_2.48 ?= 0.032 0.027 0.022 0.018 0.015
+FINE_HI ?= 2.48
+FINE_DT1 ?= H2.48_s0.027 H2.48_s0.022
+fine_cases = $(foreach s,$(FINE_LADDER_$(1)),H$(1)_s$(s)_dt$(FINE_DT))
+ifeq ($(SET),fine)
+CASES := $(foreach h,$(FINE_HI),$(call fine_cases,$(h))) $(FINE_DT1)
+else
 CASES := $(filter-out $(FAILED),$(call ladder_cases,2.48) \
   $(foreach d,$(DT_SCALES),H2.48_s$(VARY_SPACING)_dt$(d)) \
   $(foreach r,$(DENSITIES),H2.48_s$(VARY_SPACING)_rho$(r)) \
   $(call ladder_cases,1.48) $(call ladder_cases,5.96)) $(FINE_EXTRA)
+endif
 
 # Fields of a case name: H<hi>_s<spacing>[_dt<x>|_rho<x>]
 hi_of      = $(patsubst H%,%,$(word 1,$(subst _, ,$(1))))
@@ -84,7 +103,11 @@ $(W)/%/spangy29.json: $(W)/%/surf29.vtu $(BIN)/spangy
 $(W)/%/spangy34.json: $(W)/%/surf34.vtu $(BIN)/spangy
 	@$(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
 
-all: $(R)/runs.csv $(R)/speed_accuracy.png $(R)/convergence.md $(R)/ladder_GA34.png
+ifeq ($(SET),fine)
+all: $(R)/runs.csv $(R)/convergence.md $(R)/richardson.md
+else
+all: $(R)/runs.csv $(R)/speed_accuracy.png $(R)/convergence.md $(R)/ladder_GA34.png $(R)/richardson.md
+endif
 
 $(R)/runs.csv: $(CASES:%=$(W)/%/run.json) $(COLLECT)
 	@mkdir -p $(R)
@@ -95,6 +118,10 @@ $(R)/speed_accuracy.png: $(R)/runs.csv pipelines/convergence/speed_accuracy.gp
 
 $(R)/convergence.md: $(R)/runs.csv pipelines/convergence/table.sh
 	@VARY=$(VARY_SPACING) pipelines/convergence/table.sh $(R)/runs.csv > $@.tmp && mv $@.tmp $@
+
+# Order of convergence, extrapolated value and GCI of every spacing ladder.
+$(R)/richardson.md: $(R)/runs.csv pipelines/convergence/richardson.sh $(BIN)/richardson
+	@pipelines/convergence/richardson.sh $(BIN) $(R)/runs.csv > $@.tmp && mv $@.tmp $@
 
 # Fold positions: the Hi 2.48 mm ladder at 34 GW side by side, one scale.
 LADDER_CASES := $(filter-out $(FAILED),$(call ladder_cases,2.48)) $(FINE_EXTRA)
