@@ -3,6 +3,9 @@
 # configuration, slab-onset scans three wavelengths around the prediction
 # and finds each one's onset strain (bifurcation point of a seeded mode).
 # Usage: elements.sh BIN OUT RATIO ; writes OUT/r<RATIO>_<config>.csv/.json
+# (then elements_table.sh BIN OUT > elements_table.tsv and elements.gp).
+# A configuration whose JSON is already in OUT is skipped, so an interrupted
+# scan resumes; results/validation/ELEMENTS.md lists the ones that ran.
 set -euo pipefail
 BIN=$1 OUT=$2 R=$3
 mkdir -p "$OUT"
@@ -25,6 +28,8 @@ run p1_l4_c8 --element linear --film-layers 4 --cells-x 8
 run p2_l1_c8 --element quadratic --film-layers 1 --cells-x 8
 run p2_l2_c8 --element quadratic --film-layers 2 --cells-x 8
 run p1_l4_c16 --element linear --film-layers 4 --cells-x 16
+run p1_l4_c32 --element linear --film-layers 4 --cells-x 32
+run p1_l8_c16 --element linear --film-layers 8 --cells-x 16
 run p1_l8_c8 --element linear --film-layers 8 --cells-x 8
 run p2_l2_c8_d2 --element quadratic --film-layers 2 --cells-x 8 --depth 2
 run p2_l2_c16 --element quadratic --film-layers 2 --cells-x 16
