@@ -8,12 +8,12 @@ run() { demo_pipeline "$@" PICTURES=23; }
 run w r1 >first.log 2>&1 &
 first=$!
 for _ in $(seq 200); do [ -s w/.lock-all.owner ] && break; sleep 0.05; done
-[ -s w/.lock-all.owner ] || { kill "$first" 2>/dev/null; fail "the first pipeline took no lock"; }
+[ -s w/.lock-all.owner ] || { kill "$first" 2>/dev/null || true; fail "the first pipeline took no lock"; }
 rc=0
 run w r2 >second.log 2>&1 || rc=$?
 cat second.log
-[ $rc -eq 2 ] || { kill "$first"; fail "the second pipeline exited $rc, expected 2 (make's error)"; }
-grep -q "is in use by another pipeline" second.log || { kill "$first"; fail "no clear refusal"; }
+[ $rc -eq 2 ] || { kill "$first" 2>/dev/null || true; fail "the second pipeline exited $rc, expected 2 (make's error)"; }
+grep -q "is in use by another pipeline" second.log || { kill "$first" 2>/dev/null || true; fail "no clear refusal"; }
 grep -q "held by make pid $first\b\|held by make pid [0-9]" second.log || fail "the holder is not named"
 [ ! -e r2 ] || fail "the refused pipeline wrote results"
 wait "$first" || { cat first.log; fail "the first pipeline failed beside the refused one"; }
