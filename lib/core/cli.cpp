@@ -24,8 +24,24 @@ Check IsMember(std::initializer_list<int> values) {
 Check Custom(std::function<std::string(std::string&)> check, const std::string& description) {
   return Check(std::make_shared<const CLI::Validator>(std::move(check), description));
 }
-const Check PositiveNumber(std::make_shared<const CLI::Validator>(CLI::PositiveNumber));
-const Check NonNegativeNumber(std::make_shared<const CLI::Validator>(CLI::NonNegativeNumber));
+// CLI11's own PositiveNumber reports "not in range 0.000000 to" DBL_MAX
+// printed with %f (309 digits); these say what is wrong, with the same
+// --help type names (POSITIVE, NONNEGATIVE).
+namespace {
+std::shared_ptr<const CLI::Validator> sign_check(bool zero_allowed) {
+  return std::make_shared<const CLI::Validator>(
+      [zero_allowed](std::string& text) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(text, v)) return "Value " + text + " is not a number";
+        if (v < 0 || (v == 0 && !zero_allowed))
+          return "Value " + text + (zero_allowed ? " is negative" : " is not positive");
+        return std::string();
+      },
+      zero_allowed ? "NONNEGATIVE" : "POSITIVE");
+}
+}  // namespace
+const Check PositiveNumber(sign_check(false));
+const Check NonNegativeNumber(sign_check(true));
 
 Option* Option::check(const Check& check) {
   option_->check(check.validator());

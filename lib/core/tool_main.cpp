@@ -197,7 +197,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return usage_error(e.what());
+    // A hidden (deprecated) spelling has no name in CLI11's messages
+    // (": Value ..."): put back the spelling the user typed.
+    std::string message = e.what();
+    if (message.rfind(": ", 0) == 0)
+      for (const auto& [old_spelling, old_name, current] : cli::g_deprecated)
+        if (old_spelling->count() > 0) {
+          message = old_name + message;
+          break;
+        }
+    return usage_error(message);
   } catch (const std::exception& e) {
     return usage_error(e.what());
   }

@@ -92,4 +92,9 @@ done
 "$BIN/render" s.vtu --width 32 --height 32 -q -o p.png
 "$BIN/montage" p.png -q -o /dev/null || fail "montage -o /dev/null refused"
 [ -c /dev/null ] || fail "/dev/null is no longer a character device"
+# A bad value of a hidden deprecated spelling is named as typed (CLI11 gives
+# hidden options no name: the message began ": Value"), and a sign check
+# says what is wrong without printing DBL_MAX.
+usage_error slab-onset "--tol: Value -1 is not positive$" -- "$BIN/slab-onset" --lambda-over-h 1 -o o.csv --tol -1
+usage_error richardson "--safety: Value 0 is not positive$" -- "$BIN/richardson" l.txt --safety 0
 echo "cli usage ok: $n tools"

@@ -69,6 +69,28 @@ TEST(CliApp, PositiveRefusesZeroNonNegativeAcceptsIt) {
   EXPECT_THROW(q.parse("--a 0"), CLI::ValidationError);
 }
 
+TEST(CliApp, SignChecksSayWhatIsWrongInAFewWords) {
+  // CLI11's own check printed DBL_MAX with %f: 309 digits.
+  auto message = [](const cli::Check& c, const std::string& value) {
+    double x = 1;
+    Parser p;
+    p.tool.add_option("--x", x)->check(c);
+    try {
+      p.parse("--x " + value);
+    } catch (const CLI::ValidationError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message(cli::PositiveNumber, "-2"), "--x: Value -2 is not positive");
+  EXPECT_EQ(message(cli::PositiveNumber, "0"), "--x: Value 0 is not positive");
+  EXPECT_EQ(message(cli::PositiveNumber, "1e-300"), "accepted");
+  EXPECT_EQ(message(cli::NonNegativeNumber, "-1e-9"), "--x: Value -1e-9 is negative");
+  EXPECT_EQ(message(cli::NonNegativeNumber, "0"), "accepted");
+  EXPECT_EQ(cli::PositiveNumber.validator().get_description(), "POSITIVE");
+  EXPECT_EQ(cli::NonNegativeNumber.validator().get_description(), "NONNEGATIVE");
+}
+
 TEST(CliApp, CountRequiredAndExcludes) {
   bool f = false;
   double a = 0, b = 0;
