@@ -15,6 +15,12 @@
 
 namespace foldkit {
 
+// Loops over nodes (the step's update, the sub-step prediction) run in
+// parallel from this many nodes on; below it starting the threads costs
+// more than the loop saves. One constant,
+// so that the step and its prediction switch at the same size.
+inline constexpr int kParallelMinNodes = 2048;
+
 // Node i's update for a step of h (model time units); returns |v'|^2 summed
 // in x, y, z order (model units^2 per unit time^2; NaN stays NaN).
 // x, v, f: #V x 3 row-major xyz (Points' data()): positions (model units),

@@ -31,8 +31,6 @@ long long step_of_time(double t, double dt) {
 
 namespace {
 
-constexpr int kParallelMinNodes = 2048;
-
 const State& checked(const State& s) {
   const Eigen::Index nv = s.x.rows(), nt = s.tets.rows();
   auto bad = [](const std::string& what, Eigen::Index got, Eigen::Index want) {

@@ -6,10 +6,6 @@
 
 namespace foldkit {
 
-namespace {
-constexpr int kParallelMinNodes = 2048;
-}
-
 double step_displacement(const double* v, const double* f, const std::vector<double>& vn0,
                          const double* mask, double rho, double gamma, double h) {
   const int nv = static_cast<int>(vn0.size());
