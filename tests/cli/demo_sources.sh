@@ -13,6 +13,13 @@ grep -qx lib/spectral/arpack_blas.cpp <<<"$src" || fail "spangy closure lacks th
 grep -qx lib/io/format_vtu.cpp <<<"$src" || fail "spangy closure lacks the VTU format (io/formats.hpp)"
 grep -q '^lib/meshing/' <<<"$src" && fail "spangy closure holds meshing/: $(grep '^lib/meshing/' <<<"$src")"
 libs="-lgsl -lgslcblas -larpack -lcholmod -lz -lgmp -lmpfr -fopenmp"
+# A sanitizer build's objects need its runtime at link time
+# (make test SANITIZE=address,undefined runs this script on build-asan).
+san=""
+nm "$build/lib/core/tool_main.o" >syms.txt  # a file: grep -q would cut nm's pipe (pipefail)
+grep -q ' U __asan_' syms.txt && san="$san,address"
+grep -q ' U __ubsan_' syms.txt && san="$san,undefined"
+[ -n "$san" ] && libs="$libs -fsanitize=${san#,}"
 for t in $(cd "$root/tools" && ls *.cpp | sed 's/\.cpp$//'); do
   objs=$("$root/scripts/lib-sources.sh" "tools/$t.cpp" | sed "s|^|$build/|; s|\.cpp\$|.o|")
   # shellcheck disable=SC2086
