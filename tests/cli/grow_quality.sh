@@ -38,7 +38,9 @@ grep -q "warning" err.txt && fail "cube_0 warns: $(cat err.txt)"
 # One tet flattened to 1e-3: fine at dt-scale 1; at 4 (beyond the measured
 # 2.78) grow warns first, then blows up.
 "${G[@]}" cube_1e-3.vtu --to-ga 26 -o ok3.vtu 2>err.txt
-grep -q "thinnest tet 252 (altitude 0.000879 a), thinnest node 62" err.txt ||
+# Tets 252 and 253 have the same altitude to rounding: which one is the
+# minimum depends on the build's rounding (the -O1 sanitizer build names 253).
+grep -Eq "thinnest tet 25[23] \(altitude 0.000879 a\), thinnest node 62" err.txt ||
   fail "cube_1e-3 report: $(cat err.txt)"
 grep -q "warning" err.txt && fail "cube_1e-3 warns at dt-scale 1"
 # --report carries the thinnest tet: 0.5 d / a = 288 d / (192 + 96 sqrt 2).
@@ -50,10 +52,10 @@ awk -v h="$(jq .min_altitude_over_a r.json)" 'BEGIN { w = 288e-3 / (192 + 96 * s
 # Whole steps (sub-steps, docs/design.md section 4.8, rescue this run).
 expect_error 1 "numerical failure at step" -- "${G[@]}" cube_1e-3.vtu --to-ga 26 -o x.vtu --dt-scale 4 \
   --max-substep-level 0
-grep -q "warning: --dt-scale 4 is above the stable dt-scale estimated for this mesh .*thinnest tet 252" \
+grep -q "warning: --dt-scale 4 is above the stable dt-scale estimated for this mesh .*thinnest tet 25[23]" \
   err.txt || fail "no warning before the blow-up"
 # Flattened to 1e-6: refused at dt-scale 2 before the first step.
-expect_error 1 "cube_1e-6.vtu: --dt-scale 2 is beyond the stability bound of this mesh, [0-9.]+, set by its thinnest tet 252 \(altitude 8.79e-07 a\) and node 62" -- \
+expect_error 1 "cube_1e-6.vtu: --dt-scale 2 is beyond the stability bound of this mesh, [0-9.]+, set by its thinnest tet 25[23] \(altitude 8.79e-07 a\) and node 62" -- \
   "${G[@]}" cube_1e-6.vtu --to-ga 26 -o x.vtu --dt-scale 2
 grep -q "numerical failure" err.txt && fail "refusal came after stepping"
 [ -e x.vtu ] && fail "output written on error"
