@@ -139,10 +139,12 @@ grep -q "slurm: foldkit-Hi5.96-grow-22.5-23: sbatch" sbatch.log || fail "the sba
 same sbatch
 
 # The job-array recipe (no make on the login node): one task per thickness,
-# then the table once both succeeded. Same bytes again.
+# then the table once both succeeded. Same bytes again. BIN: the binaries
+# under test (the recipe's default, the repository's build/bin, is another
+# build under make test SANITIZE=...).
 PAPER_HI="2.48 5.96" PAPER_TABLES="$PWD/array/r/table.csv" PAPER_LOGS="$PWD/array-logs" \
   SBATCH_OPTS="--cpus-per-task 1 --mem 1G" "$root/scripts/slurm/submit-paper.sh" \
-  W="$PWD/array/w" R="$PWD/array/r" GA="22 22.5 23" SPACING_2.48=0.2 SPACING_5.96=0.2 \
+  BIN="$BIN" W="$PWD/array/w" R="$PWD/array/r" GA="22 22.5 23" SPACING_2.48=0.2 SPACING_5.96=0.2 \
   SPANGY_OPTS="--eigenpairs 80" SPANGY_BAND6_OPTS="$band6" > array.log 2>&1 || { cat array.log; fail "submit-paper.sh failed"; }
 grep -q "^submitted: array [0-9]*" array.log || { cat array.log; fail "submit-paper.sh printed no job ids"; }
 for _ in $(seq 1 300); do
