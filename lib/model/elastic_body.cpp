@@ -1,5 +1,7 @@
 #include "model/elastic_body.hpp"
 
+#include <omp.h>
+
 #include <string>
 
 #include "core/error.hpp"
@@ -99,7 +101,10 @@ long ElasticBody::forces(const Points& x, double t, Points& f, double* energy) {
   c.pn = pn_.data();
   c.out = slots_.data();
   c.f = f.data();
-  const long inverted = run_force_passes(c, c.nt >= kParallelMinTets, path_);
+  const bool parallel = c.nt >= kParallelMinTets;
+  prepare_force_claims(claims_.data(), c.nt, c.nv, c.nb, parallel ? omp_get_max_threads() : 1);
+  c.claims = claims_.data();
+  const long inverted = run_force_passes(c, parallel, path_);
   if (energy) {
     double s = 0.0;
     for (int e = 0; e < c.nt; ++e) s += energy_[e];

@@ -17,11 +17,14 @@
 // corner values to its own slots, each node gathers its slots in the fixed
 // order of an Incidence list.
 #pragma once
+#include <array>
 #include <vector>
 
 #include "core/simd_path.hpp"
+#include "core/work_claims.hpp"
 #include "mesh/incidence.hpp"
 #include "mesh/mesh.hpp"
+#include "model/force_passes.hpp"
 #include "model/state.hpp"
 #include "model/tet_mechanics.hpp"
 
@@ -79,6 +82,7 @@ class ElasticBody {
   std::vector<double> jn_, vn0_, pn_;
   std::vector<double> x4_;     // #V x 4: positions padded for vector loads
   std::vector<double> slots_;  // kForceSlot #Tp: D = dE/dA per tet (force_passes.hpp)
+  std::array<WorkClaims, kForceLoops> claims_;  // the passes' loop claims
 };
 
 }  // namespace foldkit

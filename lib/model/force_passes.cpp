@@ -7,6 +7,18 @@
 
 namespace foldkit {
 
+void prepare_force_claims(WorkClaims* claims, int nt, int nv, int nb, int threads) {
+  for (int k = 0; k < kForceLoops; ++k) {
+    const bool nodes = k % 2 == 0;  // passes 0, 2, 4, 6 run over nodes
+    if (nodes)
+      claims[k].reset(nv, threads, kForceNodeChunk);
+    else if (k == 3)
+      claims[k].reset(nt, threads, kForceNodeChunk);  // the volumetric pass: tets
+    else
+      claims[k].reset(nb, threads, kForceBlockChunk);
+  }
+}
+
 long run_force_passes(const ForcePass& c, bool parallel, SimdPath path) {
   switch (path) {
     case SimdPath::avx512:

@@ -14,6 +14,7 @@
 // depends on the split of the loops).
 #pragma once
 #include "core/simd_path.hpp"
+#include "core/work_claims.hpp"
 
 namespace foldkit {
 
@@ -24,6 +25,14 @@ constexpr int kForceRefRows = 10;  // rows of kForceBlock doubles per block
 // formed by the gather (docs/design.md section 8.1: 72 bytes per tet
 // written and read back instead of 96).
 constexpr int kForceSlot = 9;
+// The passes' loops (0 pads the positions, ..., 6 gathers the forces) and
+// their claims (core/work_claims.hpp): node loops in chunks of 256 nodes,
+// tet loops in chunks of 32 blocks (256 tets; the volumetric pass, which
+// runs over tets, in chunks of 256), so every tet loop splits the tets at
+// the same places.
+constexpr int kForceLoops = 7;
+constexpr int kForceNodeChunk = 256;
+constexpr int kForceBlockChunk = 256 / kForceBlock;
 
 // The arrays and constants of one forces() call. Shapes: #V nodes, #T tets,
 // #Tp = #T rounded up to whole blocks (padding tets copy the last tet).
@@ -45,7 +54,13 @@ struct ForcePass {
   double *vv, *gm, *q, *energy, *jn, *vn0, *pn;
   double* out;  // #Tp x kForceSlot: D(r, c) at [kForceSlot e + 3 c + r]
   double* f;    // #V x 3 forces, row-major
+  // kForceLoops claims, reset for the team by prepare_force_claims()
+  WorkClaims* claims;
 };
+
+// Resets the claims of the seven loops for a team of `threads` (1 when the
+// passes run serially).
+void prepare_force_claims(WorkClaims* claims, int nt, int nv, int nb, int threads);
 
 // All seven passes (pass 0 pads the positions; one OpenMP region when parallel, else serial);
 // returns the number of tets with det(A) <= 0.

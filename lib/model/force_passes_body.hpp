@@ -8,10 +8,13 @@
 //   FOLDKIT_FP_VECTOR  1: the inner loops are `omp simd`; 0: plain loops
 // Everything here has internal linkage, so the vector builds' code is never
 // shared with another translation unit; it includes no Eigen.
+#include <omp.h>
+
 #include <bit>
 #include <cstdint>
 #include <cstring>
 
+#include "core/work_claims.hpp"
 #include "model/force_passes.hpp"
 
 #if FOLDKIT_FP_VECTOR
@@ -28,14 +31,17 @@ namespace {
 constexpr int kBlock = kForceBlock;
 constexpr int kSub = FOLDKIT_FP_SUB;
 static_assert(kBlock % kSub == 0);
-// Loop iterations (tets or nodes) per chunk handed to a thread. Dynamic
-// chunks, not static halves: on a shared machine a thread that loses its
-// core for a time slice would otherwise hold the other at every one of the
-// seven barriers; with chunks the running thread takes over the rest. Each
-// iteration writes only its own slots, so the bytes do not depend on who
-// ran which chunk.
-constexpr int kChunk = 256;
-
+// The ranges of loop `k` (ForcePass::claims) that this thread claims
+// (core/work_claims.hpp: its own contiguous part first, then the backs of
+// the others' parts). Each index writes only its own outputs, so the bytes
+// do not depend on who ran which range. Each pass ends with a barrier.
+struct Claimed {
+  WorkClaims& w;
+  const int me;
+  int lo = 0, hi = 0;
+  Claimed(const ForcePass& c, int k) : w(c.claims[k]), me(omp_get_thread_num()) {}
+  bool next() { return w.next(me, lo, hi); }
+};
 // g = 1 + alpha(t) gm (tangential_growth of growth_model.hpp, here with
 // internal linkage).
 inline double growth_g(double amplitude, double gm) {
@@ -96,14 +102,13 @@ inline double inverse_cbrt_v(double J) {
 inline void padded_positions(const ForcePass& c) {
   const double* x = c.x;
   double* x4 = c.x4;
-  const int nv = c.nv;
-#pragma omp for schedule(dynamic, kChunk)
-  for (int i = 0; i < nv; ++i) {
-    x4[4 * i] = x[3 * i];
-    x4[4 * i + 1] = x[3 * i + 1];
-    x4[4 * i + 2] = x[3 * i + 2];
-    x4[4 * i + 3] = 0.0;
-  }
+  for (Claimed r(c, 0); r.next();)
+    for (int i = r.lo; i < r.hi; ++i) {
+      x4[4 * i] = x[3 * i];
+      x4[4 * i + 1] = x[3 * i + 1];
+      x4[4 * i + 2] = x[3 * i + 2];
+      x4[4 * i + 3] = 0.0;
+    }
 }
 
 // Pass 1 (tets): current and grown reference volumes, gm; adds the
@@ -118,37 +123,37 @@ inline void tet_volumes(const ForcePass& c, long& inverted) {
   const double *vref = c.vref, *ybar = c.ybar, *gr = c.gr;
   double *vv = c.vv, *gmv = c.gm;
   const double H_inv = c.H_inv, amp = c.amp;
-  const int nt = c.nt, nb = c.nb;
+  const int nt = c.nt;
   const bool iso = c.iso;
   long mine = 0;
-#pragma omp for schedule(dynamic, kChunk / kBlock)
-  for (int b = 0; b < nb; ++b) {
-    const int e0 = b * kBlock;
-    long inv = 0;
-    for (int h = 0; h < kBlock; h += kSub) {
-      FOLDKIT_FP_SIMD_SUM
-      for (int l = h; l < h + kSub; ++l) {
-        const int e = e0 + l;
-        const int* nd = tp + 4 * e;
-        const double* p0 = xp + 4 * nd[0];
-        const double* p1 = xp + 4 * nd[1];
-        const double* p2 = xp + 4 * nd[2];
-        const double* p3 = xp + 4 * nd[3];
-        const double a00 = p1[0] - p0[0], a01 = p1[1] - p0[1], a02 = p1[2] - p0[2];
-        const double a10 = p2[0] - p0[0], a11 = p2[1] - p0[1], a12 = p2[2] - p0[2];
-        const double a20 = p3[0] - p0[0], a21 = p3[1] - p0[1], a22 = p3[2] - p0[2];
-        const double det = a00 * (a11 * a22 - a12 * a21) + a01 * (a12 * a20 - a10 * a22) +
-                           a02 * (a10 * a21 - a11 * a20);
-        vv[2 * e] = det * (1.0 / 6.0);
-        const double gm = grey_matter_fast(ybar[e], H_inv, gr[e]);
-        const double g = growth_g(amp, gm);
-        vv[2 * e + 1] = (iso ? g * g * g : g * g) * vref[e];
-        gmv[e] = gm;
-        inv += (!(det > 0.0) && e < nt) ? 1 : 0;
+  for (Claimed r(c, 1); r.next();)
+    for (int b = r.lo; b < r.hi; ++b) {
+      const int e0 = b * kBlock;
+      long inv = 0;
+      for (int h = 0; h < kBlock; h += kSub) {
+        FOLDKIT_FP_SIMD_SUM
+        for (int l = h; l < h + kSub; ++l) {
+          const int e = e0 + l;
+          const int* nd = tp + 4 * e;
+          const double* p0 = xp + 4 * nd[0];
+          const double* p1 = xp + 4 * nd[1];
+          const double* p2 = xp + 4 * nd[2];
+          const double* p3 = xp + 4 * nd[3];
+          const double a00 = p1[0] - p0[0], a01 = p1[1] - p0[1], a02 = p1[2] - p0[2];
+          const double a10 = p2[0] - p0[0], a11 = p2[1] - p0[1], a12 = p2[2] - p0[2];
+          const double a20 = p3[0] - p0[0], a21 = p3[1] - p0[1], a22 = p3[2] - p0[2];
+          const double det = a00 * (a11 * a22 - a12 * a21) + a01 * (a12 * a20 - a10 * a22) +
+                             a02 * (a10 * a21 - a11 * a20);
+          vv[2 * e] = det * (1.0 / 6.0);
+          const double gm = grey_matter_fast(ybar[e], H_inv, gr[e]);
+          const double g = growth_g(amp, gm);
+          vv[2 * e + 1] = (iso ? g * g * g : g * g) * vref[e];
+          gmv[e] = gm;
+          inv += (!(det > 0.0) && e < nt) ? 1 : 0;
+        }
       }
+      mine += inv;
     }
-    mine += inv;
-  }
 #pragma omp atomic
   inverted += mine;
 }
@@ -158,18 +163,17 @@ inline void nodal_volumes(const ForcePass& c) {
   const int *off = c.off, *sl = c.sl;
   const double* vv = c.vv;
   double *vn0 = c.vn0, *jn = c.jn;
-  const int nv = c.nv;
-#pragma omp for schedule(dynamic, kChunk)
-  for (int i = 0; i < nv; ++i) {
-    double s = 0.0, s0 = 0.0;
-    for (int k = off[i]; k < off[i + 1]; ++k) {
-      const int e = sl[k] >> 2;
-      s += vv[2 * e];
-      s0 += vv[2 * e + 1];
+  for (Claimed r(c, 2); r.next();)
+    for (int i = r.lo; i < r.hi; ++i) {
+      double s = 0.0, s0 = 0.0;
+      for (int k = off[i]; k < off[i + 1]; ++k) {
+        const int e = sl[k] >> 2;
+        s += vv[2 * e];
+        s0 += vv[2 * e + 1];
+      }
+      vn0[i] = 0.25 * s0;
+      jn[i] = s / s0;
     }
-    vn0[i] = 0.25 * s0;
-    jn[i] = s / s0;
-  }
 }
 
 // Pass 3 (tets): volumetric factor q_e = V0 K (Jv - 1) / 4, and the
@@ -179,15 +183,14 @@ inline void volumetric_factors(const ForcePass& c) {
   const double *jn = c.jn, *vv = c.vv;
   double *qv = c.q, *ev = c.energy;
   const double K = c.K;
-  const int nt = c.nt;
   const bool want_e = c.want_e;
-#pragma omp for schedule(dynamic, kChunk)
-  for (int e = 0; e < nt; ++e) {
-    const int* nd = tp + 4 * e;
-    const double jv = 0.25 * (jn[nd[0]] + jn[nd[1]] + jn[nd[2]] + jn[nd[3]]);
-    qv[e] = 0.25 * vv[2 * e + 1] * K * (jv - 1.0);
-    if (want_e) ev[e] = 0.5 * vv[2 * e + 1] * K * (jv - 1.0) * (jv - 1.0);
-  }
+  for (Claimed r(c, 3); r.next();)
+    for (int e = r.lo; e < r.hi; ++e) {
+      const int* nd = tp + 4 * e;
+      const double jv = 0.25 * (jn[nd[0]] + jn[nd[1]] + jn[nd[2]] + jn[nd[3]]);
+      qv[e] = 0.25 * vv[2 * e + 1] * K * (jv - 1.0);
+      if (want_e) ev[e] = 0.5 * vv[2 * e + 1] * K * (jv - 1.0) * (jv - 1.0);
+    }
 }
 
 // Pass 4 (nodes): nodal pressure p_n = sum q_e / Vn0.
@@ -195,13 +198,12 @@ inline void nodal_pressures(const ForcePass& c) {
   const int *off = c.off, *sl = c.sl;
   const double *qv = c.q, *vn0 = c.vn0;
   double* pn = c.pn;
-  const int nv = c.nv;
-#pragma omp for schedule(dynamic, kChunk)
-  for (int i = 0; i < nv; ++i) {
-    double s = 0.0;
-    for (int k = off[i]; k < off[i + 1]; ++k) s += qv[sl[k] >> 2];
-    pn[i] = s / vn0[i];
-  }
+  for (Claimed r(c, 4); r.next();)
+    for (int i = r.lo; i < r.hi; ++i) {
+      double s = 0.0;
+      for (int k = off[i]; k < off[i + 1]; ++k) s += qv[sl[k] >> 2];
+      pn[i] = s / vn0[i];
+    }
 }
 
 // Lanes of kSub doubles as GCC/Clang vector extensions: the same operators
@@ -384,20 +386,20 @@ inline unsigned block_forces(const ForcePass& c, int b, double* wdev) {
 // closed form; tets that fail its regularity bound are redone one by one.
 // Adds V0 W_dev to the tets' energies when wanted.
 inline void corner_forces(const ForcePass& c) {
-  const int nt = c.nt, nb = c.nb;
+  const int nt = c.nt;
   double* ev = c.energy;
   const bool want_e = c.want_e;
-#pragma omp for schedule(dynamic, kChunk / kBlock)
-  for (int b = 0; b < nb; ++b) {
-    const int e0 = b * kBlock;
-    double wdev[kBlock];  // V0 W_dev
-    const unsigned irregular = block_forces(c, b, wdev);
-    if (irregular)
-      for (int l = 0; l < kBlock; ++l)
-        if ((irregular >> l & 1u) && e0 + l < nt) irregular_tet_forces(c, e0 + l, l, wdev[l]);
-    if (want_e)
-      for (int l = 0; l < kBlock && e0 + l < nt; ++l) ev[e0 + l] += wdev[l];
-  }
+  for (Claimed r(c, 5); r.next();)
+    for (int b = r.lo; b < r.hi; ++b) {
+      const int e0 = b * kBlock;
+      double wdev[kBlock];  // V0 W_dev
+      const unsigned irregular = block_forces(c, b, wdev);
+      if (irregular)
+        for (int l = 0; l < kBlock; ++l)
+          if ((irregular >> l & 1u) && e0 + l < nt) irregular_tet_forces(c, e0 + l, l, wdev[l]);
+      if (want_e)
+        for (int l = 0; l < kBlock && e0 + l < nt; ++l) ev[e0 + l] += wdev[l];
+    }
 }
 
 // Pass 6 (nodes): each node gathers its corner forces in incidence order:
@@ -407,44 +409,49 @@ inline void gather_forces(const ForcePass& c) {
   const int *off = c.off, *sl = c.sl;
   const double* out = c.out;
   double* fp = c.f;
-  const int nv = c.nv;
-#pragma omp for schedule(dynamic, kChunk)
-  for (int i = 0; i < nv; ++i) {
-    double fx = 0.0, fy = 0.0, fz = 0.0;
-    for (int k = off[i]; k < off[i + 1]; ++k) {
-      const int s = sl[k], corner = s & 3;
-      const double* d = out + kForceSlot * (s >> 2);
-      if (corner == 0) {
-        fx += d[0] + d[3] + d[6];
-        fy += d[1] + d[4] + d[7];
-        fz += d[2] + d[5] + d[8];
-      } else {
-        const double* o = d + 3 * (corner - 1);
-        fx -= o[0];
-        fy -= o[1];
-        fz -= o[2];
+  for (Claimed r(c, 6); r.next();)
+    for (int i = r.lo; i < r.hi; ++i) {
+      double fx = 0.0, fy = 0.0, fz = 0.0;
+      for (int k = off[i]; k < off[i + 1]; ++k) {
+        const int s = sl[k], corner = s & 3;
+        const double* d = out + kForceSlot * (s >> 2);
+        if (corner == 0) {
+          fx += d[0] + d[3] + d[6];
+          fy += d[1] + d[4] + d[7];
+          fz += d[2] + d[5] + d[8];
+        } else {
+          const double* o = d + 3 * (corner - 1);
+          fx -= o[0];
+          fy -= o[1];
+          fz -= o[2];
+        }
       }
+      fp[3 * i] = fx;
+      fp[3 * i + 1] = fy;
+      fp[3 * i + 2] = fz;
     }
-    fp[3 * i] = fx;
-    fp[3 * i + 1] = fy;
-    fp[3 * i + 2] = fz;
-  }
 }
 
 }  // namespace
 
 long FOLDKIT_FP_ENTRY(const ForcePass& c, bool parallel) {
   long inverted = 0;
-  // One parallel region; the implicit barrier after each pass's loop orders
-  // the passes.
+  // One parallel region; a barrier after each pass orders the passes (the
+  // region's end follows the last).
 #pragma omp parallel if (parallel)
   {
     padded_positions(c);
+#pragma omp barrier
     tet_volumes(c, inverted);
+#pragma omp barrier
     nodal_volumes(c);
+#pragma omp barrier
     volumetric_factors(c);
+#pragma omp barrier
     nodal_pressures(c);
+#pragma omp barrier
     corner_forces(c);
+#pragma omp barrier
     gather_forces(c);
   }
   return inverted;
