@@ -1,7 +1,7 @@
 // VTK XML UnstructuredGrid (.vtu).
 //
 // Writer: every DataArray inline, format="binary", zlib-compressed in blocks
-// of 32768 bytes at level 6, UInt64 headers, little-endian; the header
+// of 32768 bytes at level 1, UInt64 headers, little-endian; the header
 // [#blocks, block size, last block size, compressed sizes...] and the
 // concatenated compressed blocks are two base64 streams, as VTK writes them.
 // Points Float64; connectivity and offsets Int64; types UInt8 (10 tetra, 5
@@ -36,7 +36,10 @@ namespace foldkit {
 namespace {
 
 constexpr std::size_t kBlockSize = 32768;
-constexpr int kZlibLevel = 6;
+// Level 1: Float64 arrays barely compress (grow's state of the default brain
+// is 0.8% larger than at level 6), and level 6 took 15% of a short grow
+// segment's process time (docs/design.md section 3.3).
+constexpr int kZlibLevel = 1;
 constexpr int kVtkTriangle = 5, kVtkTetra = 10;
 
 // ---------------------------------------------------------------- writing

@@ -5,13 +5,22 @@
 // threads. The counter ns_per_tet_step is wall time per (step x tet); every
 // label names the SIMD path of the force passes (FOLDKIT_SIMD) and the CPU.
 //
+// BM_PlainKernel times a plain scalar implementation of the same forces (the
+// yardstick of issue 14's "at most 0.6x a plain scalar kernel"): one loop per
+// quantity over the tets with scatter-adds into the nodes, Eigen 3 x 3
+// matrices, no blocking, no SIMD, one thread, as a straightforward port of
+// Tallinen's loop would be written. Before timing it checks that its forces
+// are ElasticBody's (largest difference below 1e-9 of the largest force).
+//
 // Mesh ids: 0 default brain (mesh-prep defaults: surface 0.05, interior
 // 0.15), 1 default brain fine (0.03 / 0.1), 2 sphere5.mesh, 3 brain_simp_red.mesh.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <sys/stat.h>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -27,7 +36,9 @@
 #include "meshing/prepare_state.hpp"
 #include "meshing/tetrahedralise.hpp"
 #include "model/elastic_body.hpp"
+#include "model/growth_model.hpp"
 #include "model/simulation.hpp"
+#include "model/tet_mechanics.hpp"
 
 using namespace foldkit;
 
@@ -132,6 +143,101 @@ void label(benchmark::State& st, const State& s, int id, int threads) {
               ", simd " + simd_path_name(simd_path()) + ", " + cpu_text());
 }
 
+// The same forces as ElasticBody::forces (docs/design.md section 4), plainly.
+class PlainKernel {
+ public:
+  PlainKernel(const Points& X, const Tets& tets, const Points& normal, const Eigen::VectorXd& y,
+              const Eigen::VectorXd& mask, const ModelParams& p)
+      : ref_(tet_reference(X, tets, normal, y, mask)), tets_(tets), p_(p) {}
+
+  void forces(const Points& x, double t, Points& f) {
+    const Eigen::Index nv = x.rows(), nt = tets_.rows();
+    const double H = cortical_thickness(p_, t), amp = growth_amplitude(p_, t);
+    vol_.assign(nv, 0.0);
+    vol0_.assign(nv, 0.0);
+    pres_.assign(nv, 0.0);
+    tv_.resize(nt);
+    tv0_.resize(nt);
+    tgm_.resize(nt);
+    f.setZero(nv, 3);
+    auto edges = [&](Eigen::Index e) {
+      Eigen::Matrix3d A;
+      for (int c = 0; c < 3; ++c)
+        A.col(c) = (x.row(tets_(e, c + 1)) - x.row(tets_(e, 0))).transpose();
+      return A;
+    };
+    for (Eigen::Index e = 0; e < nt; ++e) {  // volumes, scattered to the nodes
+      tv_[e] = edges(e).determinant() / 6.0;
+      tgm_[e] = grey_matter_indicator(ref_.ybar[e], H, ref_.mask[e]);
+      const double g = tangential_growth(amp, tgm_[e]);
+      tv0_[e] = g * g * ref_.volume[e];
+      for (int k = 0; k < 4; ++k) {
+        vol_[tets_(e, k)] += tv_[e];
+        vol0_[tets_(e, k)] += tv0_[e];
+      }
+    }
+    for (Eigen::Index e = 0; e < nt; ++e) {  // pressures, scattered to the nodes
+      double jv = 0.0;
+      for (int k = 0; k < 4; ++k) jv += 0.25 * vol_[tets_(e, k)] / vol0_[tets_(e, k)];
+      for (int k = 0; k < 4; ++k) pres_[tets_(e, k)] += 0.25 * tv0_[e] * p_.bulk * (jv - 1.0);
+    }
+    for (Eigen::Index i = 0; i < nv; ++i) pres_[i] /= 0.25 * vol0_[i];
+    for (Eigen::Index e = 0; e < nt; ++e) {  // stresses, corner forces scattered
+      const Eigen::Matrix3d A = edges(e);
+      const double gm = tgm_[e], ig = 1.0 / tangential_growth(amp, gm);
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> ai(
+          &ref_.ahat_inv[9 * e]);
+      const Eigen::Map<const Eigen::Vector3d> w(&ref_.w[3 * e]), n(&ref_.n[3 * e]);
+      const Eigen::Matrix3d M = ig * ai + (1.0 - ig) * w * n.transpose();
+      Eigen::Matrix3d P;
+      deviatoric_energy_stress(A * M, p_.mu_white * (1.0 - gm) + p_.mu_grey * gm, P);
+      double pbar = 0.0;
+      for (int k = 0; k < 4; ++k) pbar += 0.25 * pres_[tets_(e, k)];
+      Eigen::Matrix3d cof;
+      cof.col(0) = A.col(1).cross(A.col(2));
+      cof.col(1) = A.col(2).cross(A.col(0));
+      cof.col(2) = A.col(0).cross(A.col(1));
+      const Eigen::Matrix3d D = tv0_[e] * (P * M.transpose()) + (pbar / 6.0) * cof;
+      f.row(tets_(e, 0)) += D.rowwise().sum().transpose();
+      for (int c = 0; c < 3; ++c) f.row(tets_(e, c + 1)) -= D.col(c).transpose();
+    }
+  }
+
+ private:
+  TetReference ref_;
+  Tets tets_;
+  ModelParams p_;
+  std::vector<double> vol_, vol0_, pres_, tv_, tv0_, tgm_;
+};
+
+// The bench state in Simulation's internal node and tet order.
+struct OrderedBody {
+  Points X, x, normal;
+  Eigen::VectorXd y, mask;
+  Tets tets;
+  double t = 0.0;
+};
+
+OrderedBody ordered_body(const State& s) {
+  const NodeOrder o = node_order(s.X, s.tets);
+  const Eigen::Index nv = s.X.rows(), nt = s.tets.rows();
+  OrderedBody b{Points(nv, 3),       Points(nv, 3),       Points(nt, 3),
+                Eigen::VectorXd(nv), Eigen::VectorXd(nt), Tets(nt, 4)};
+  for (Eigen::Index i = 0; i < nv; ++i) {
+    b.X.row(i) = s.X.row(o.old_of_new[i]);
+    b.x.row(i) = s.x.row(o.old_of_new[i]);
+    b.y[i] = s.y[o.old_of_new[i]];
+  }
+  for (Eigen::Index e = 0; e < nt; ++e) {
+    const int old = o.tet_old_of_new[e];
+    for (int k = 0; k < 4; ++k) b.tets(e, k) = o.new_of_old[s.tets(old, k)];
+    b.normal.row(e) = s.tet_normal.row(old);
+    b.mask[e] = s.growth_mask[old];
+  }
+  b.t = static_cast<double>(s.step) * time_step(s.params, s.mesh_spacing);
+  return b;
+}
+
 void BM_ForceKernel(benchmark::State& st) {
   const int id = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(1));
   const State* s = bench_state(id);
@@ -140,26 +246,11 @@ void BM_ForceKernel(benchmark::State& st) {
     return;
   }
   omp_set_num_threads(threads);
-  // Same internal node and tet order as Simulation uses.
-  const NodeOrder o = node_order(s->X, s->tets);
-  const Eigen::Index nv = s->X.rows(), nt = s->tets.rows();
-  Points X(nv, 3), x(nv, 3), normal(nt, 3);
-  Eigen::VectorXd y(nv), mask(nt);
-  Tets tets(nt, 4);
-  for (Eigen::Index i = 0; i < nv; ++i) {
-    X.row(i) = s->X.row(o.old_of_new[i]);
-    x.row(i) = s->x.row(o.old_of_new[i]);
-    y[i] = s->y[o.old_of_new[i]];
-  }
-  for (Eigen::Index e = 0; e < nt; ++e) {
-    const int old = o.tet_old_of_new[e];
-    for (int k = 0; k < 4; ++k) tets(e, k) = o.new_of_old[s->tets(old, k)];
-    normal.row(e) = s->tet_normal.row(old);
-    mask[e] = s->growth_mask[old];
-  }
-  ElasticBody body(X, tets, normal, y, mask, s->params);
+  const OrderedBody b = ordered_body(*s);
+  ElasticBody body(b.X, b.tets, b.normal, b.y, b.mask, s->params);
   Points f;
-  const double t = static_cast<double>(s->step) * time_step(s->params, s->mesh_spacing);
+  const Points& x = b.x;
+  const double t = b.t;
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : st) {
     body.forces(x, t, f);
@@ -167,6 +258,40 @@ void BM_ForceKernel(benchmark::State& st) {
   }
   st.counters["ns_per_tet_step"] = ns_per_tet_step(t0, st, s->tets.rows());
   label(st, *s, id, threads);
+}
+
+void BM_PlainKernel(benchmark::State& st) {
+  const int id = static_cast<int>(st.range(0));
+  const State* s = bench_state(id);
+  if (!s) {
+    st.SkipWithError("shared mesh absent");
+    return;
+  }
+  const OrderedBody b = ordered_body(*s);
+  PlainKernel plain(b.X, b.tets, b.normal, b.y, b.mask, s->params);
+  ElasticBody body(b.X, b.tets, b.normal, b.y, b.mask, s->params);
+  Points f, fp;
+  body.forces(b.x, b.t, f);
+  plain.forces(b.x, b.t, fp);
+  double err = 0.0, scale = 0.0;
+  for (Eigen::Index i = 0; i < f.size(); ++i) {
+    err = std::max(err, std::abs(f.data()[i] - fp.data()[i]));
+    scale = std::max(scale, std::abs(f.data()[i]));
+  }
+  if (!(err <= 1e-9 * scale)) {
+    st.SkipWithError(("plain kernel differs from ElasticBody: " + std::to_string(err) + " of " +
+                      std::to_string(scale))
+                         .c_str());
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : st) {
+    plain.forces(b.x, b.t, fp);
+    benchmark::DoNotOptimize(fp.data());
+  }
+  st.counters["ns_per_tet_step"] = ns_per_tet_step(t0, st, s->tets.rows());
+  st.counters["max_force_difference"] = err / scale;
+  label(st, *s, id, 1);
 }
 
 void BM_WholeStep(benchmark::State& st) {
@@ -196,5 +321,6 @@ void args(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_ForceKernel)->Apply(args);
 BENCHMARK(BM_WholeStep)->Apply(args);
+BENCHMARK(BM_PlainKernel)->DenseRange(0, 3)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
