@@ -248,7 +248,6 @@ void run() {
   info(stability.summary);
   if (!stability.refusal.empty()) throw Error(stability.refusal);
   for (const std::string& w : stability.warnings) warn(w);
-  for (const std::string& n : stability.notes) info(n);
   long long n0 = start_step(s, dt, first);
   const long long n1 = std::max(n0, step_of_time(t_of_ga(opt.to_ga), dt));
 
@@ -272,6 +271,14 @@ void run() {
   }
   Simulation sim(s, n0);
   sim.set_max_substep_level(opt.max_substep_level);
+  if (const std::size_t n = first ? sim.contact_pairs_now() : 0; n > 0)
+    // On the first segment: surfaces closer than hc in the stress-free reference keep their rest
+    // gap as contact distance (no force at rest, docs/design.md section
+    // 4.7): told, since they change what contact does near them.
+    info("contact: " + std::to_string(n) +
+         " surface node-triangle pairs are closer than hc = 0.2 a (" + num(sim.contact_distance()) +
+         ") in the reference state: their rest gaps are their contact distance "
+         "(docs/design.md section 4.7)");
   State scratch;  // the checkpoint's state, filled from sim at each checkpoint
   const auto on_step = [&](long long n) {
     if (opt.checkpoint.empty() || n % opt.checkpoint_every != 0 || n >= n1) return;

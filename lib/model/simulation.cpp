@@ -131,6 +131,16 @@ long Simulation::compute_forces(double t, double* energy) {
   return inverted;
 }
 
+std::size_t Simulation::contact_pairs_now() {
+  if (!contact_) return 0;
+  if (contact_->anchor().rows() == 0) contact_->rebuild(x_);
+  return contact_->active_pairs(x_);
+}
+
+double Simulation::contact_distance() const {
+  return contact_ ? contact_->hc() : 0.0;
+}
+
 double Simulation::predicted_displacement(double h) const {
   return step_displacement(v_.data(), f_.data(), body_.nodal_volume0(),
                            vmask_.rows() > 0 ? vmask_.data() : nullptr, p_.density, p_.damping, h);

@@ -96,6 +96,12 @@ class Simulation {
   double time() const { return static_cast<double>(step_) * dt_; }
   Eigen::Index num_tets() const { return body_.num_tets(); }
   Eigen::Index num_points() const { return body_.num_points(); }
+  // Surface node-triangle pairs closer than the contact distance hc now
+  // (0 without contact), and hc (model units). Builds the contact lists at
+  // the current positions if no step has (the first step then reuses them:
+  // the same lists it would build, so the same bytes).
+  std::size_t contact_pairs_now();
+  double contact_distance() const;
 
   // One base step (sub-stepped when needed). When log is not null it
   // receives the diagnostics of the state before the step (costs an energy

@@ -4,8 +4,6 @@
 
 #include "core/error.hpp"
 #include "core/format_number.hpp"
-#include "mesh/boundary.hpp"
-#include "model/contact.hpp"
 #include "model/tet_stability.hpp"
 
 namespace foldkit {
@@ -85,21 +83,6 @@ StabilityReport check_stability(const State& s, bool first, const std::string& s
         num(kMinContactStiffness) +
         ": too soft to stop folds from interpenetrating (measured: 50 intersecting triangle "
         "pairs at 40 GW with kc 0.1, none with 10)");
-  if (p.contact) {
-    // Surfaces closer than hc in the stress-free reference keep their rest
-    // gap as contact distance (no force at rest, docs/design.md section
-    // 4.7): told, since they change what contact does near them.
-    Contact c(boundary_faces(s.tets), s.x.rows(), a, p.bulk, s.hemispheres, s.midplane_axis,
-              s.midplane_offset, s.X, p.contact_stiffness);
-    c.rebuild(s.x);
-    const std::size_t n = c.active_pairs(s.x);
-    if (n > 0)
-      rep.notes.push_back("contact: " + std::to_string(n) +
-                          " surface node-triangle pairs are closer than hc = 0.2 a (" +
-                          num(c.hc()) +
-                          ") in the reference state: their rest gaps are their contact "
-                          "distance (docs/design.md section 4.7)");
-  }
   return rep;
 }
 

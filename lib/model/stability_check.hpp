@@ -33,10 +33,9 @@ struct StabilityReport {
   // cortex (Hi / a below kMinThicknessOverSpacing), a contact stiffness
   // outside [kMinContactStiffness, kMaxContactStiffnessDt2 / dt_scale^2].
   std::vector<std::string> warnings;
-  // On the first segment only, facts worth a line (grow's info): surface
-  // pairs already closer than hc in the reference state, which keep their
-  // rest gap as contact distance (docs/design.md section 4.7).
-  std::vector<std::string> notes;
+  // (Surface pairs closer than hc at rest are told by grow from its own
+  // simulation's contact lists, Simulation::contact_pairs_now, not built
+  // twice here.)
 };
 
 // s: a state with its parameters set (s.params), s.X / s.tets its reference

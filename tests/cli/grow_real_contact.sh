@@ -30,7 +30,14 @@ for f in brain_simp_red.mesh dhcpbrain_ras_iso_fine.mesh lh.gii; do
     if [ "$ga" = 22.1 ]; then
       # Row of step 1: the state after one step from rest, max |x - X| in
       # model units (hc is 0.010 to 0.014 on these meshes).
-      grep -v '^#' "log.$f.$ga.csv" | awk -F, 'NR == 3 { exit !($6 < 1e-6) }' || fail "$f: the first step moves the stress-free start"
+      # A missing row fails too. On failure the rows and the report are
+      # printed: this check failed once under ASan and never again in 8
+      # reruns (results/fuzz/README.md), so a next failure must say more.
+      if ! grep -v '^#' "log.$f.$ga.csv" | awk -F, 'NR == 3 { seen = 1; ok = ($6 + 0 == $6 && $6 < 1e-6) } END { exit !(seen && ok) }'; then
+        head -n 6 "log.$f.$ga.csv" >&2
+        cat "r.$f.$ga.json" >&2
+        fail "$f: the first step moves the stress-free start (or the log has no step 1)"
+      fi
     fi
     grep -v '^#' "log.$f.$ga.csv" | awk -F, 'NR > 1 && $7 != 0 { exit 1 }' || fail "$f: inverted tets by $ga"
     if [ $have_meshio = 1 ]; then
