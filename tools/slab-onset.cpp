@@ -12,6 +12,7 @@
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "io/csv_columns.hpp"
 #include "model/onset_curve.hpp"
 #include "model/slab_onset.hpp"
 #include "model/slab_scene.hpp"
@@ -101,42 +102,9 @@ void write_summary(const std::vector<double>& lam, const std::vector<double>& ep
 
 // The lambda and onset_strain columns of a scan CSV ('#' lines skipped).
 void read_scan_csv(const std::string& path, std::vector<double>* lam, std::vector<double>* eps) {
-  std::istringstream in(read_file(path));
-  std::string line;
-  int lineno = 0, cl = -1, ce = -1;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
-    if (cl < 0) {
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (cells[i] == "lambda") cl = static_cast<int>(i);
-        if (cells[i] == "onset_strain") ce = static_cast<int>(i);
-      }
-      if (cl < 0 || ce < 0)
-        throw Error(path + ":" + std::to_string(lineno) +
-                    ": header must name the columns lambda and onset_strain");
-      continue;
-    }
-    const auto num = [&](int col) {
-      const std::string c = static_cast<std::size_t>(col) < cells.size() ? cells[col] : "";
-      std::size_t used = 0;
-      double v = 0;
-      try {
-        v = std::stod(c, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != c.size() || !std::isfinite(v))
-        throw Error(path + ":" + std::to_string(lineno) + ": '" + c + "' is not a number");
-      return v;
-    };
-    lam->push_back(num(cl));
-    eps->push_back(num(ce));
-  }
-  if (cl < 0) throw Error(path + ": empty scan (no header)");
+  CsvColumns t = read_csv_columns(read_file(path), path, {"lambda", "onset_strain"});
+  *lam = std::move(t.values[0]);
+  *eps = std::move(t.values[1]);
 }
 }  // namespace
 

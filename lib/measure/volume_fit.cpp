@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/csv_columns.hpp"
 #include "mesh/surface_measures.hpp"
 
 namespace foldkit {
@@ -47,17 +48,6 @@ CurveDeviation deviation_of(const PolyFit& f, const std::vector<VolumeSample>& s
   return d;
 }
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) {
-    const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
 }  // namespace
 
 VolumeSample volume_sample_from_surface(const Mesh& m, const std::string& source) {
@@ -102,54 +92,17 @@ VolumeSample volume_sample_from_surface(const Mesh& m, const std::string& source
 
 std::vector<VolumeSample> volume_samples_from_csv(const std::string& text,
                                                   const std::string& source) {
-  std::istringstream in(text);
-  std::string line;
-  int lineno = 0, col_ga = -1, col_v = -1, col_b = -1;
-  std::size_t ncols = 0;
+  const CsvColumns t = read_csv_columns(text, source, {"GA", "volume_ml", "bll_mm"});
   std::vector<VolumeSample> out;
-  while (std::getline(in, line)) {
-    ++lineno;
-    const std::string where = source + ":" + std::to_string(lineno);
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    const std::vector<std::string> cells = split_csv(line);
-    if (col_ga < 0) {
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (cells[i] == "GA") col_ga = static_cast<int>(i);
-        if (cells[i] == "volume_ml") col_v = static_cast<int>(i);
-        if (cells[i] == "bll_mm") col_b = static_cast<int>(i);
-      }
-      if (col_ga < 0 || col_v < 0 || col_b < 0)
-        throw Error(where + ": header must name the columns GA, volume_ml and bll_mm; got '" +
-                    line + "'");
-      ncols = cells.size();
-      continue;
-    }
-    if (cells.size() != ncols)
-      throw Error(where + ": " + std::to_string(cells.size()) + " columns, the header has " +
-                  std::to_string(ncols));
-    auto value = [&](int col, const char* name) {
-      const std::string& c = cells[static_cast<std::size_t>(col)];
-      std::size_t used = 0;
-      double v = kNaN;
-      try {
-        v = std::stod(c, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != c.size())
-        throw Error(where + ": column " + name + ": '" + c + "' is not a number");
-      if (!std::isfinite(v)) throw Error(where + ": column " + name + " is not finite (" + c + ")");
-      return v;
-    };
+  for (std::size_t r = 0; r < t.lines.size(); ++r) {
     VolumeSample s;
-    s.ga = value(col_ga, "GA");
-    s.volume_ml = value(col_v, "volume_ml");
-    s.bll_mm = value(col_b, "bll_mm");
+    s.ga = t.values[0][r];
+    s.volume_ml = t.values[1][r];
+    s.bll_mm = t.values[2][r];
     s.bll_claimed_mm = kNaN;
-    s.source = where;
+    s.source = source + ":" + std::to_string(t.lines[r]);
     out.push_back(s);
   }
-  if (col_ga < 0) throw Error(source + ": empty table (no header)");
   return out;
 }
 
