@@ -16,6 +16,7 @@
 #include "model/onset_curve.hpp"
 #include "model/slab_onset.hpp"
 #include "model/slab_scene.hpp"
+#include "model/thin_film.hpp"
 
 namespace foldkit::cli {
 
@@ -31,33 +32,14 @@ struct Options {
   std::vector<double> bracket, rates_at;
 } opt;
 
-// Thin-film prediction with plane-strain moduli Ebar = 2 mu / (1 - nu),
-// nu = (3K - 2 mu) / (2 (3K + mu)) (results/validation/README.md).
-double ebar(double mu, double K) {
-  const double nu = (3 * K - 2 * mu) / (2 * (3 * K + mu));
-  return 2 * mu / (1 - nu);
-}
-
 // The summary JSON of a scan: the lowest point and a parabola through it and
 // its neighbours, the theory-shaped fit, the predictions and the errors.
-void write_summary(const std::vector<double>& lam, const std::vector<double>& eps, double eps_ps,
-                   double lam_ps, double eps_inc, double lam_inc, long total_steps,
-                   double total_cpu) {
-  std::size_t k = 0;
-  for (std::size_t i = 1; i < eps.size(); ++i)
-    if (eps[i] < eps[k]) k = i;
-  double lmin = lam[k], emin = eps[k];
-  bool interior = k > 0 && k + 1 < eps.size();
-  if (interior) {
-    const double x0 = lam[k - 1], x1 = lam[k], x2 = lam[k + 1];
-    const double y0 = eps[k - 1], y1 = eps[k], y2 = eps[k + 1];
-    const double d0 = (y1 - y0) / (x1 - x0), d1 = (y2 - y1) / (x2 - x1);
-    const double a2 = (d1 - d0) / (x2 - x0);
-    if (a2 > 0) {
-      lmin = 0.5 * (x0 + x1) - d0 / (2 * a2);
-      emin = y1 + d0 * (lmin - x1) + a2 * (lmin - x0) * (lmin - x1);
-    }
-  }
+void write_summary(const std::vector<double>& lam, const std::vector<double>& eps,
+                   const ThinFilmPrediction& th, long total_steps, double total_cpu) {
+  const double eps_ps = th.onset_plane_strain, lam_ps = th.wavelength_plane_strain;
+  const ScanMinimum mn = scan_minimum(lam, eps);
+  const double lmin = mn.wavelength, emin = mn.onset;
+  const bool interior = mn.interior;
   nlohmann::ordered_json j;
   j["element"] = opt.element;
   j["ratio"] = opt.ratio;
@@ -70,8 +52,8 @@ void write_summary(const std::vector<double>& lam, const std::vector<double>& ep
   j["minimum_interior"] = interior;
   j["predicted_onset_plane_strain"] = eps_ps;
   j["predicted_wavelength_plane_strain"] = lam_ps;
-  j["predicted_onset_incompressible"] = eps_inc;
-  j["predicted_wavelength_incompressible"] = lam_inc;
+  j["predicted_onset_incompressible"] = th.onset_incompressible;
+  j["predicted_wavelength_incompressible"] = th.wavelength_incompressible;
   j["onset_error"] = emin / eps_ps - 1;
   j["wavelength_error"] = lmin / lam_ps - 1;
   // The theory's curve shape fitted to every scanned wavelength
@@ -185,11 +167,8 @@ void usage(App& app) {
 
 void run() {
   const double mus = 1.0 / opt.ratio;
-  const double Er = ebar(1.0, opt.bulk) / ebar(mus, opt.bulk);
-  const double eps_ps = 0.25 * std::pow(3.0 / Er, 2.0 / 3.0);
-  const double lam_ps = 2 * M_PI * opt.h * std::cbrt(Er / 3.0);
-  const double eps_inc = 0.25 * std::pow(3.0 / opt.ratio, 2.0 / 3.0);
-  const double lam_inc = 2 * M_PI * opt.h * std::cbrt(opt.ratio / 3.0);
+  const ThinFilmPrediction th = thin_film_prediction(opt.ratio, opt.bulk, opt.h);
+  const double eps_ps = th.onset_plane_strain;
   const double b0 = opt.bracket.size() == 2 ? opt.bracket[0] : 0.9 * eps_ps;
   const double b1 = opt.bracket.size() == 2 ? opt.bracket[1] : 1.3 * eps_ps;
   if (!(b0 < b1 && b0 > 0 && b1 < 1)) throw Error("strain bracket must satisfy 0 < lo < hi < 1");
@@ -197,7 +176,7 @@ void run() {
     if (opt.summary.empty()) throw UsageError("--scan-csv needs --summary");
     std::vector<double> lam, eps;
     read_scan_csv(opt.scan_csv, &lam, &eps);
-    write_summary(lam, eps, eps_ps, lam_ps, eps_inc, lam_inc, 0, 0);
+    write_summary(lam, eps, th, 0, 0);
     return;
   }
   if (opt.output.empty()) throw UsageError("--output is required");
@@ -274,7 +253,7 @@ void run() {
   }
   write_file_atomic(opt.output, csv);
   if (opt.summary.empty() || !opt.rates_at.empty()) return;
-  write_summary(lam, eps, eps_ps, lam_ps, eps_inc, lam_inc, total_steps, total_cpu);
+  write_summary(lam, eps, th, total_steps, total_cpu);
 }
 
 }  // namespace foldkit::cli

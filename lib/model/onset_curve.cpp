@@ -49,4 +49,25 @@ OnsetCurveFit fit_onset_curve(const std::vector<double>& lambda, const std::vect
   return f;
 }
 
+ScanMinimum scan_minimum(const std::vector<double>& lam, const std::vector<double>& eps) {
+  if (lam.empty() || lam.size() != eps.size())
+    throw Error("scan minimum: " + std::to_string(lam.size()) + " wavelengths and " +
+                std::to_string(eps.size()) + " onset strains");
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < eps.size(); ++i)
+    if (eps[i] < eps[k]) k = i;
+  ScanMinimum m{lam[k], eps[k], k > 0 && k + 1 < eps.size()};
+  if (m.interior) {
+    const double x0 = lam[k - 1], x1 = lam[k], x2 = lam[k + 1];
+    const double y0 = eps[k - 1], y1 = eps[k], y2 = eps[k + 1];
+    const double d0 = (y1 - y0) / (x1 - x0), d1 = (y2 - y1) / (x2 - x1);
+    const double a2 = (d1 - d0) / (x2 - x0);
+    if (a2 > 0) {
+      m.wavelength = 0.5 * (x0 + x1) - d0 / (2 * a2);
+      m.onset = y1 + d0 * (m.wavelength - x1) + a2 * (m.wavelength - x0) * (m.wavelength - x1);
+    }
+  }
+  return m;
+}
+
 }  // namespace foldkit

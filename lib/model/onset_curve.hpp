@@ -25,4 +25,14 @@ struct OnsetCurveFit {
 // b <= 0) or the input is too short or not positive.
 OnsetCurveFit fit_onset_curve(const std::vector<double>& lambda, const std::vector<double>& eps);
 
+// The lowest scanned point, refined to the vertex of the parabola through it
+// and its two neighbours when it has both and the parabola opens upwards
+// (the scan's summary before the fit existed; kept for comparison).
+struct ScanMinimum {
+  double wavelength = 0, onset = 0;
+  bool interior = false;  // the lowest point has a neighbour on each side
+};
+// lambda, eps: the scan in its order (at least one point, same length).
+ScanMinimum scan_minimum(const std::vector<double>& lambda, const std::vector<double>& eps);
+
 }  // namespace foldkit

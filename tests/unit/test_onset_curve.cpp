@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "model/onset_curve.hpp"
+#include "model/thin_film.hpp"
 
 namespace foldkit {
 namespace {
@@ -60,6 +62,36 @@ TEST(OnsetCurve, RefusesCurvesWithoutAMinimum) {
   EXPECT_THROW(fit_onset_curve({0.1}, {0.3}), Error);
   EXPECT_THROW(fit_onset_curve({0.1, -0.2}, {0.3, 0.2}), Error);
   EXPECT_THROW(fit_onset_curve({0.1, 0.1}, {0.3, 0.3}), Error);
+}
+
+TEST(ScanMinimum, VertexOfTheParabolaThroughTheLowestPoint) {
+  // y = (x - 3)^2 + 1 sampled at 1, 2, 3.5, 5: the lowest point 3.5 is
+  // interior and the parabola through it and its neighbours is the curve.
+  const ScanMinimum m = scan_minimum({1, 2, 3.5, 5}, {5, 2, 1.25, 5});
+  EXPECT_TRUE(m.interior);
+  EXPECT_NEAR(m.wavelength, 3.0, 1e-12);
+  EXPECT_NEAR(m.onset, 1.0, 1e-12);
+  // The lowest point at an end: that point, not interior.
+  const ScanMinimum e = scan_minimum({1, 2, 3}, {3, 2, 1});
+  EXPECT_FALSE(e.interior);
+  EXPECT_EQ(e.wavelength, 3.0);
+  EXPECT_EQ(e.onset, 1.0);
+  EXPECT_THROW(scan_minimum({1, 2}, {1}), Error);
+}
+
+TEST(ThinFilm, PlaneStrainModuliAndTheIncompressibleLimit) {
+  // K = 5 mu: nu = 13 / 32, Ebar = 2 / (19 / 32) = 64 / 19.
+  EXPECT_NEAR(plane_strain_modulus(1.0, 5.0), 64.0 / 19.0, 1e-14);
+  const ThinFilmPrediction p = thin_film_prediction(30, 5.0, 0.04);
+  EXPECT_NEAR(p.onset_incompressible, 0.25 * std::pow(0.1, 2.0 / 3.0), 1e-15);
+  EXPECT_NEAR(p.wavelength_incompressible, 2 * std::numbers::pi * 0.04 * std::cbrt(10.0), 1e-15);
+  // Nearly incompressible layers: the two predictions meet.
+  const ThinFilmPrediction q = thin_film_prediction(30, 1e9, 0.04);
+  EXPECT_NEAR(q.onset_plane_strain / q.onset_incompressible, 1.0, 1e-7);
+  EXPECT_NEAR(q.wavelength_plane_strain / q.wavelength_incompressible, 1.0, 1e-7);
+  // K shared: the stiff film's nu is lower (0.41 against 0.50 at K = 5), so
+  // Ebar_f / Ebar_s < mu_f / mu_s and the onset is higher.
+  EXPECT_GT(p.onset_plane_strain, p.onset_incompressible);
 }
 
 }  // namespace
