@@ -19,33 +19,23 @@ namespace {
 // Below this many items a parallel region costs more than it saves.
 constexpr std::ptrdiff_t kMinParallel = 512;
 
-// Bounding boxes of the faces (#F x 3 vertex ids) at positions p (#V x 3)
-// into lo, hi (#F x 3); returns the sum of each box's largest extent.
-double face_boxes(const Tris& faces, const Points& p, Points& lo, Points& hi) {
-  const Eigen::Index nf = faces.rows();
-  lo.resize(nf, 3);
-  hi.resize(nf, 3);
+// Bounding boxes of the cells (#C x k vertex ids: faces, k = 3, or edges,
+// k = 2) at positions p (#V x 3) into lo, hi (#C x 3); returns the sum of
+// each box's largest extent.
+template <class Cells>
+double cell_boxes(const Cells& cells, const Points& p, Points& lo, Points& hi) {
+  const Eigen::Index nc = cells.rows(), k = cells.cols();
+  lo.resize(nc, 3);
+  hi.resize(nc, 3);
   double extent_sum = 0.0;
-  for (Eigen::Index t = 0; t < nf; ++t) {
-    const auto p0 = p.row(faces(t, 0)), p1 = p.row(faces(t, 1)), p2 = p.row(faces(t, 2));
-    lo.row(t) = p0.cwiseMin(p1).cwiseMin(p2);
-    hi.row(t) = p0.cwiseMax(p1).cwiseMax(p2);
+  for (Eigen::Index t = 0; t < nc; ++t) {
+    lo.row(t) = p.row(cells(t, 0));
+    hi.row(t) = lo.row(t);
+    for (Eigen::Index c = 1; c < k; ++c) {
+      lo.row(t) = lo.row(t).cwiseMin(p.row(cells(t, c)));
+      hi.row(t) = hi.row(t).cwiseMax(p.row(cells(t, c)));
+    }
     extent_sum += (hi.row(t) - lo.row(t)).maxCoeff();
-  }
-  return extent_sum;
-}
-
-// The same for edges (#E x 2 vertex ids).
-double edge_boxes(const Edges& edges, const Points& p, Points& lo, Points& hi) {
-  const Eigen::Index ne = edges.rows();
-  lo.resize(ne, 3);
-  hi.resize(ne, 3);
-  double extent_sum = 0.0;
-  for (Eigen::Index e = 0; e < ne; ++e) {
-    const auto p0 = p.row(edges(e, 0)), p1 = p.row(edges(e, 1));
-    lo.row(e) = p0.cwiseMin(p1);
-    hi.row(e) = p0.cwiseMax(p1);
-    extent_sum += (hi.row(e) - lo.row(e)).maxCoeff();
   }
   return extent_sum;
 }
@@ -133,7 +123,7 @@ void Contact::find_rest_pairs() {
   const double hc = hc_, gap = edge_gap();
   {
     Points lo, hi;
-    face_boxes(faces_, reference_, lo, hi);
+    cell_boxes(faces_, reference_, lo, hi);
     const SpatialHash grid(lo, hi, std::max(3.0 * hc, a_));
     for (int node : surface_nodes_) {
       const Eigen::RowVector3d p = reference_.row(node);
@@ -149,7 +139,7 @@ void Contact::find_rest_pairs() {
     std::sort(rest_pairs_.begin(), rest_pairs_.end());
   }
   Points lo, hi;
-  edge_boxes(edges_, reference_, lo, hi);
+  cell_boxes(edges_, reference_, lo, hi);
   const SpatialHash grid(lo, hi, std::max(3.0 * gap, a_));
   for (Eigen::Index i = 0; i < ne; ++i) {
     const int a0 = edges_(i, 0), a1 = edges_(i, 1);
@@ -192,7 +182,7 @@ void Contact::rebuild(const Points& anchor) {
 
   const Eigen::Index nf = faces_.rows();
   Points lo, hi;
-  const double extent_sum = face_boxes(faces_, anchor, lo, hi);
+  const double extent_sum = cell_boxes(faces_, anchor, lo, hi);
   const double cell = std::max(3.0 * hs_, nf > 0 ? extent_sum / static_cast<double>(nf) : 0.0);
   const SpatialHash grid(lo, hi, cell);
 
@@ -279,7 +269,7 @@ void Contact::rebuild_edge_pairs(const Points& anchor) {
   // hs - hc, and every edge pair now closer than hc is in the list.
   const Eigen::Index ne = edges_.rows();
   Points lo, hi;
-  const double extent_sum = edge_boxes(edges_, anchor, lo, hi);
+  const double extent_sum = cell_boxes(edges_, anchor, lo, hi);
   const double cell = std::max(3.0 * hs_, ne > 0 ? extent_sum / static_cast<double>(ne) : 0.0);
   const SpatialHash grid(lo, hi, cell);
   // Per edge: (later edge, distance at the anchor), sorted by edge.
