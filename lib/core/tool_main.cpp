@@ -1,7 +1,9 @@
 // main() of every tool; linked into tools only (not into libfoldkit.a).
 #include <omp.h>
+
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cstring>
 
 #include <cmath>
 #include <csignal>
@@ -110,15 +112,30 @@ void warn(const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace foldkit;
-  // Threads that wait for a barrier sleep instead of spinning, unless the
-  // user chose (docs/design.md section 8.1): on a shared machine libgomp's
-  // default spinning made 2 threads 5-10 times slower than 1. libgomp reads
-  // the variable before main(), hence the one re-execution (only when unset;
-  // if exec fails the tool runs on with the default).
+  // Two settings that are read before main(), hence one re-execution with
+  // both set (only when one is missing; if exec fails the tool runs on with
+  // the defaults; docs/design.md section 8.1):
+  // - threads that wait for a barrier sleep instead of spinning, unless the
+  //   user chose: on a shared machine libgomp's default spinning made 2
+  //   threads 5-10 times slower than 1 (OMP_WAIT_POLICY, read by libgomp);
+  // - malloc asks for transparent huge pages for its large blocks
+  //   (GLIBC_TUNABLES glibc.malloc.hugetlb=1, glibc 2.35 and later; appended
+  //   to the user's tunables, never replacing one they set): the first
+  //   touch of grow's per-tet arrays and file buffers took a third of a
+  //   short segment's process time in 4 KiB page faults.
   // The binary's own path, not /proc/self/exe: the kernel names a process
   // after the file it executes, and "exe" in ps, top and /proc/PID/comm
   // would hide which tool runs.
-  if (std::getenv("OMP_WAIT_POLICY") == nullptr && setenv("OMP_WAIT_POLICY", "passive", 1) == 0) {
+  bool reexec = false;
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr && setenv("OMP_WAIT_POLICY", "passive", 1) == 0)
+    reexec = true;
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables == nullptr || std::strstr(tunables, "glibc.malloc.hugetlb") == nullptr) {
+    const std::string t = (tunables && *tunables ? std::string(tunables) + ":" : std::string()) +
+                          "glibc.malloc.hugetlb=1";
+    if (setenv("GLIBC_TUNABLES", t.c_str(), 1) == 0) reexec = true;
+  }
+  if (reexec) {
     char self[4096];
     const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
     if (n > 0) {
