@@ -64,7 +64,20 @@ SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell) {
     }
   };
   box_.resize(total);
-  if (n_[0] * n_[1] * n_[2] <= (std::int64_t{1} << 32)) {
+  const std::int64_t ncells = n_[0] * n_[1] * n_[2];
+  if (ncells <= 4 * static_cast<std::int64_t>(total) + (std::int64_t{1} << 16) &&
+      total < (std::size_t{1} << 32)) {
+    // Dense: counting sort by cell; boxes are emitted in index order, so each
+    // cell's boxes are ascending, as the sorted entries of the sparse path.
+    cell_start_.assign(static_cast<std::size_t>(ncells) + 1, 0);
+    each_entry([&](std::int64_t key, int) { ++cell_start_[static_cast<std::size_t>(key) + 1]; });
+    for (std::size_t k = 0; k < static_cast<std::size_t>(ncells); ++k)
+      cell_start_[k + 1] += cell_start_[k];
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    each_entry([&](std::int64_t key, int b) { box_[fill[static_cast<std::size_t>(key)]++] = b; });
+    return;
+  }
+  if (ncells <= (std::int64_t{1} << 32)) {
     // Common case: (key, box) packed in one word sorts about twice as fast.
     std::vector<std::uint64_t> entry;
     entry.reserve(total);

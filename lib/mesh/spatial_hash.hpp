@@ -1,9 +1,14 @@
 // Uniform grid of cubic cells over a set of axis-aligned boxes, for proximity
 // queries (contact lists, nearest-triangle searches).
 //
-// Storage is a list of (cell key, box index) entries sorted once, with the
-// distinct keys in a second sorted array: no hash map, so building and
-// querying are deterministic and need no per-cell allocation. Each box is
+// Storage is a list of (cell key, box index) entries sorted by cell, then
+// box: no hash map, so building and querying are deterministic and need no
+// per-cell allocation. When the grid has few cells for its entries (at most
+// 4 per entry plus 2^16: a surface in its bounding box) every cell's start
+// is kept in a dense array, filled by a counting sort, and a query reads
+// its cells' ranges directly; otherwise the distinct occupied keys are kept
+// sorted and each row of cells costs one binary search. Both give the same
+// visits in the same order. Each box is
 // entered in every cell its extent overlaps, so boxes of any size are found;
 // the cell width only trades memory against the number of candidates.
 #pragma once
@@ -43,7 +48,9 @@ class SpatialHash {
   double cell_ = 1.0, inv_cell_ = 1.0;
   Eigen::RowVector3d origin_ = Eigen::RowVector3d::Zero();
   std::int64_t n_[3] = {0, 0, 0};
-  std::vector<std::int64_t> keys_;  // distinct occupied cell keys, ascending
+  std::vector<std::uint32_t>
+      cell_start_;                  // dense: #cells + 1 entry offsets per cell key; else empty
+  std::vector<std::int64_t> keys_;  // sparse: distinct occupied cell keys, ascending
   std::vector<std::size_t> start_;  // entries of keys_[k] are box_[start_[k] .. start_[k+1])
   std::vector<int> box_;            // box index per entry
   std::vector<std::int32_t> lo_;    // #B x 3 lower cell coordinates (for exactly-once)
@@ -52,7 +59,7 @@ class SpatialHash {
 template <class Visit>
 void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi,
                         Visit&& visit) const {
-  if (keys_.empty()) return;
+  if (box_.empty()) return;
   int lo[3], hi[3];
   for (int k = 0; k < 3; ++k) {
     lo[k] = coord(qlo[k], k);
@@ -61,22 +68,31 @@ void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d&
     lo[k] = std::max(lo[k], 0);
     hi[k] = std::min<int>(hi[k], static_cast<int>(n_[k] - 1));
   }
+  // Report a box only in the lowest cell shared by both ranges.
+  auto visit_cell = [&](int ix, int iy, int iz, std::size_t e0, std::size_t e1) {
+    for (std::size_t e = e0; e < e1; ++e) {
+      const int b = box_[e];
+      const std::int32_t* bl = &lo_[3 * static_cast<std::size_t>(b)];
+      if (ix == std::max<int>(lo[0], bl[0]) && iy == std::max<int>(lo[1], bl[1]) &&
+          iz == std::max<int>(lo[2], bl[2]))
+        visit(b);
+    }
+  };
   for (int iz = lo[2]; iz <= hi[2]; ++iz)
     for (int iy = lo[1]; iy <= hi[1]; ++iy) {
       const std::int64_t row = (iz * n_[1] + iy) * n_[0];
+      if (!cell_start_.empty()) {
+        for (int ix = lo[0]; ix <= hi[0]; ++ix) {
+          const std::size_t key = static_cast<std::size_t>(row + ix);
+          visit_cell(ix, iy, iz, cell_start_[key], cell_start_[key + 1]);
+        }
+        continue;
+      }
       // One search per row of cells: keys along x are consecutive.
       auto it = std::lower_bound(keys_.begin(), keys_.end(), row + lo[0]);
       for (; it != keys_.end() && *it <= row + hi[0]; ++it) {
-        const int ix = static_cast<int>(*it - row);
         const std::size_t k = static_cast<std::size_t>(it - keys_.begin());
-        for (std::size_t e = start_[k]; e < start_[k + 1]; ++e) {
-          const int b = box_[e];
-          const std::int32_t* bl = &lo_[3 * static_cast<std::size_t>(b)];
-          // Report a box only in the lowest cell shared by both ranges.
-          if (ix == std::max<int>(lo[0], bl[0]) && iy == std::max<int>(lo[1], bl[1]) &&
-              iz == std::max<int>(lo[2], bl[2]))
-            visit(b);
-        }
+        visit_cell(static_cast<int>(*it - row), iy, iz, start_[k], start_[k + 1]);
       }
     }
 }
