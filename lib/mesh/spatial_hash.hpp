@@ -34,8 +34,11 @@ class SpatialHash {
   // cell range of the query box [qlo, qhi]. That is a superset of the boxes
   // that intersect the query box. Visits are ordered by cell key, then by box
   // index, so they depend only on the input, never on threads. Thread-safe.
+  // Boxes b <= after are skipped before any other work (a search for the
+  // pairs b > a of a set with itself).
   template <class Visit>
-  void query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi, Visit&& visit) const;
+  void query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi, Visit&& visit,
+             int after = -1) const;
 
   double cell() const { return cell_; }
   std::size_t entries() const { return box_.size(); }
@@ -57,8 +60,8 @@ class SpatialHash {
 };
 
 template <class Visit>
-void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi,
-                        Visit&& visit) const {
+void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi, Visit&& visit,
+                        int after) const {
   if (box_.empty()) return;
   int lo[3], hi[3];
   for (int k = 0; k < 3; ++k) {
@@ -72,6 +75,7 @@ void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d&
   auto visit_cell = [&](int ix, int iy, int iz, std::size_t e0, std::size_t e1) {
     for (std::size_t e = e0; e < e1; ++e) {
       const int b = box_[e];
+      if (b <= after) continue;
       const std::int32_t* bl = &lo_[3 * static_cast<std::size_t>(b)];
       if (ix == std::max<int>(lo[0], bl[0]) && iy == std::max<int>(lo[1], bl[1]) &&
           iz == std::max<int>(lo[2], bl[2]))

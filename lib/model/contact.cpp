@@ -284,26 +284,31 @@ void Contact::rebuild_edge_pairs(const Points& anchor) {
   for (std::ptrdiff_t i = 0; i < nep; ++i) {
     const int a0 = edges_(i, 0), a1 = edges_(i, 1);
     std::vector<std::pair<int, double>>& out = lists[static_cast<std::size_t>(i)];
-    grid.query(lo.row(i).array() - hs, hi.row(i).array() + hs, [&](int e) {
-      if (e <= i) return;  // each unordered pair once, listed under its first edge
-      const int b0 = edges_(e, 0), b1 = edges_(e, 1);
-      if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return;  // adjacent edges
-      if (((lo.row(i) - hi.row(e)).array() > hs).any() ||
-          ((lo.row(e) - hi.row(i)).array() > hs).any())
-        return;
-      // Edges closer than the edge gap in the reference are a fine patch of
-      // one sheet, not two surfaces meeting: left to the node-triangle pairs
-      // (docs/design.md section 4.7). Looked up among edge i's own rest
-      // pairs, before the distance: on a folded brain most candidates are
-      // such same-sheet neighbours.
-      const auto rb = rest_edge_pairs_.begin() + rest_edge_offset_[static_cast<std::size_t>(i)];
-      const auto re = rest_edge_pairs_.begin() + rest_edge_offset_[static_cast<std::size_t>(i) + 1];
-      if (rb != re && std::binary_search(rb, re, std::make_pair(static_cast<int>(i), e))) return;
-      const SegmentClosest c = segment_segment_distance(row3(anchor, a0), row3(anchor, a1),
-                                                        row3(anchor, b0), row3(anchor, b1));
-      if (!(c.distance < hs)) return;
-      out.emplace_back(e, c.distance);
-    });
+    // Each unordered pair once, listed under its first edge: e > i only.
+    grid.query(
+        lo.row(i).array() - hs, hi.row(i).array() + hs,
+        [&](int e) {
+          const int b0 = edges_(e, 0), b1 = edges_(e, 1);
+          if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return;  // adjacent edges
+          if (((lo.row(i) - hi.row(e)).array() > hs).any() ||
+              ((lo.row(e) - hi.row(i)).array() > hs).any())
+            return;
+          // Edges closer than the edge gap in the reference are a fine patch of
+          // one sheet, not two surfaces meeting: left to the node-triangle pairs
+          // (docs/design.md section 4.7). Looked up among edge i's own rest
+          // pairs, before the distance: on a folded brain most candidates are
+          // such same-sheet neighbours.
+          const auto rb = rest_edge_pairs_.begin() + rest_edge_offset_[static_cast<std::size_t>(i)];
+          const auto re =
+              rest_edge_pairs_.begin() + rest_edge_offset_[static_cast<std::size_t>(i) + 1];
+          if (rb != re && std::binary_search(rb, re, std::make_pair(static_cast<int>(i), e)))
+            return;
+          const SegmentClosest c = segment_segment_distance(row3(anchor, a0), row3(anchor, a1),
+                                                            row3(anchor, b0), row3(anchor, b1));
+          if (!(c.distance < hs)) return;
+          out.emplace_back(e, c.distance);
+        },
+        static_cast<int>(i));
     std::sort(out.begin(), out.end());
   }
   std::size_t total = 0;
