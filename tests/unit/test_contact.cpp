@@ -136,6 +136,37 @@ TEST(SpatialHash, ReportsEveryOverlappingBoxOnce) {
   }
 }
 
+TEST(SpatialHash, AfterSkipsTheLowerBoxesOnly) {
+  // A dense grid (cell 0.7, boxes up to 3) and a sparse one (2000^3 cells of
+  // 0.005, boxes up to 0.012): query(..., after) gives exactly the boxes
+  // b > after of the plain query, in the same order.
+  for (const auto& [cell, size] : {std::pair{0.7, 3.0}, std::pair{0.005, 0.012}}) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0, 10), s(0, size);
+    const int nb = 300;
+    Points lo(nb, 3), hi(nb, 3);
+    for (int b = 0; b < nb; ++b)
+      for (int k = 0; k < 3; ++k) {
+        lo(b, k) = u(rng);
+        hi(b, k) = lo(b, k) + s(rng);
+      }
+    const SpatialHash grid(lo, hi, cell);
+    for (int q = 0; q < 50; ++q) {
+      const Eigen::RowVector3d qlo = lo.row(q).array() - size / 4,
+                               qhi = hi.row(q).array() + size / 4;
+      std::vector<int> all, after;
+      grid.query(qlo, qhi, [&](int b) { all.push_back(b); });
+      grid.query(
+          qlo, qhi, [&](int b) { after.push_back(b); }, q);
+      std::vector<int> want;
+      for (int b : all)
+        if (b > q) want.push_back(b);
+      EXPECT_EQ(after, want) << "query " << q << ", cell " << cell;
+      EXPECT_TRUE(std::find(all.begin(), all.end(), q) != all.end());
+    }
+  }
+}
+
 TEST(SpatialHash, HugeSparseGridUsesWideKeys) {
   // 2000^3 cells: more keys than fit the packed 32-bit path.
   std::mt19937 rng(4);
