@@ -6,8 +6,13 @@ set -u
 BUILD=${BUILD:-build}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 export FOLDKIT_BIN="$root/$BUILD/bin" FOLDKIT_SHARED="${FOLDKIT_SHARED:-$root/../shared}"
-# As the tools do (lib/core/tool_main.cpp): waiting threads sleep.
+# As the tools do (lib/core/tool_main.cpp): waiting threads sleep, and
+# malloc asks for transparent huge pages.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+case ${GLIBC_TUNABLES:-} in
+  *glibc.malloc.hugetlb*) ;;
+  *) export GLIBC_TUNABLES="${GLIBC_TUNABLES:+$GLIBC_TUNABLES:}glibc.malloc.hugetlb=1" ;;
+esac
 out="$root/results/bench"; mkdir -p "$out"
 cpu="$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), vector: $(grep -o -w -E 'avx2|avx512f' /proc/cpuinfo | sort -u | tr '\n' ' ')simd path: ${FOLDKIT_SIMD:-auto}"
 echo "machine: $cpu"
