@@ -29,6 +29,8 @@ class Base64Reader {
 
  private:
   bool next_group();  // decodes the next 4-character group into buf_
+  // Decodes whole plain groups into o (at most max_bytes); returns the bytes.
+  std::size_t fast_groups(std::uint8_t* o, std::size_t max_bytes);
   std::string_view text_;
   std::size_t pos_ = 0;
   std::uint8_t buf_[3] = {0, 0, 0};

@@ -2,6 +2,8 @@
 // References are hand-written files and analytic values, not our own output.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
@@ -86,6 +88,37 @@ TEST(Base64, ConcatenatedStreamsAsVtkWritesThem) {
   EXPECT_EQ(a, 'f');
   EXPECT_EQ(std::string(b, 3), "foo");
   EXPECT_TRUE(r.at_end());
+}
+
+TEST(Base64, RandomBytesAnyChunkingAndWhitespace) {
+  // Every length 0-200 and all 256 byte values: the encoder's text, with
+  // blanks and line breaks scattered in it and a second stream after it,
+  // decodes to the bytes whether read whole or in chunks of 1-7 bytes (the
+  // fast path for whole groups and the group-by-group path meet at every
+  // offset).
+  std::mt19937 rng(17);
+  for (std::size_t n = 0; n <= 200; ++n) {
+    std::string bytes(n, '\0');
+    for (auto& c : bytes) c = static_cast<char>(rng() & 255);
+    std::string text;
+    for (char c : base64_encode(bytes.data(), bytes.size())) {
+      text += c;
+      if (rng() % 9 == 0) text += (rng() % 2) ? "\n" : "  ";
+    }
+    text += "Zm9v";  // a second stream, as VTK writes header and data
+    const std::vector<std::uint8_t> all = base64_decode(text);
+    ASSERT_EQ(std::string(all.begin(), all.end()), bytes + "foo") << "length " << n;
+    Base64Reader r(text);
+    std::string got;
+    while (got.size() < n + 3) {
+      char buf[7];
+      const std::size_t k = std::min<std::size_t>(1 + rng() % 7, n + 3 - got.size());
+      r.read(buf, k);
+      got.append(buf, k);
+    }
+    ASSERT_EQ(got, bytes + "foo") << "length " << n;
+    EXPECT_TRUE(r.at_end());
+  }
 }
 
 TEST(Base64, Errors) {
