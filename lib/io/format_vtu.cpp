@@ -20,6 +20,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <limits>
 
 #include "core/error.hpp"
@@ -51,12 +52,30 @@ void append_compressed(std::string& out, const std::uint8_t* data, std::size_t n
   header[0] = nblocks;
   header[1] = kBlockSize;
   header[2] = nblocks == 0 ? 0 : n - (nblocks - 1) * kBlockSize;
+  // The blocks are independent zlib streams: compressed side by side by the
+  // tool's threads and joined in order, so the bytes do not depend on the
+  // thread count (compression was a quarter of a short grow segment).
+  // An exception must not leave the parallel loop: the first block's is
+  // kept and thrown after it.
+  std::vector<std::vector<std::uint8_t>> blocks(nblocks);
+  std::vector<std::exception_ptr> failed(nblocks);
+  const long nb = static_cast<long>(nblocks);
+#pragma omp parallel for schedule(dynamic, 1) if (nb > 1)
+  for (long b = 0; b < nb; ++b) {
+    const std::size_t off = static_cast<std::size_t>(b) * kBlockSize;
+    try {
+      blocks[static_cast<std::size_t>(b)] =
+          zlib_compress(data + off, std::min(kBlockSize, n - off), kZlibLevel);
+    } catch (...) {
+      failed[static_cast<std::size_t>(b)] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
   std::vector<std::uint8_t> joined;
   for (std::size_t b = 0; b < nblocks; ++b) {
-    std::size_t len = std::min(kBlockSize, n - b * kBlockSize);
-    auto c = zlib_compress(data + b * kBlockSize, len, kZlibLevel);
-    header[3 + b] = c.size();
-    joined.insert(joined.end(), c.begin(), c.end());
+    header[3 + b] = blocks[b].size();
+    joined.insert(joined.end(), blocks[b].begin(), blocks[b].end());
   }
   out += base64_encode(header.data(), header.size() * sizeof(std::uint64_t));
   out += base64_encode(joined.data(), joined.size());

@@ -839,3 +839,31 @@ TEST(Registry, SniffersRecogniseTheirOwnOutput) {
 TEST(Registry, UnknownExtension) {
   expect_error([] { format_for_path("x.ply"); }, "unknown file extension '.ply'");
 }
+
+TEST(Vtu, SameBytesForAnyThreadCount) {
+  // 60000 points and 30000 triangles: dozens of 32 KiB blocks, compressed
+  // in parallel by the writer; 1 and 2 threads must give the same file, and
+  // it must read back to the same values.
+  Mesh m;
+  m.points.resize(60000, 3);
+  for (Eigen::Index i = 0; i < m.points.rows(); ++i)
+    m.points.row(i) << std::sin(0.001 * i), std::cos(0.0007 * i), 1e-3 * i;
+  m.cells.resize(30000, 3);
+  for (Eigen::Index t = 0; t < m.cells.rows(); ++t)
+    m.cells.row(t) << 2 * t, 2 * t + 1, (7 * t) % 60000;
+  const int saved = omp_get_max_threads();
+  std::string bytes[2];
+  for (int k = 0; k < 2; ++k) {
+    omp_set_num_threads(k + 1);
+    const std::string path = tmpdir() + "/threads" + std::to_string(k + 1) + ".vtu";
+    write_mesh(m, path);
+    std::ifstream in(path, std::ios::binary);
+    bytes[k].assign(std::istreambuf_iterator<char>(in), {});
+  }
+  omp_set_num_threads(saved);
+  EXPECT_GT(bytes[0].size(), 500000u);
+  EXPECT_TRUE(bytes[0] == bytes[1]) << "the writer's bytes depend on the thread count";
+  const Mesh r = read_mesh(tmpdir() + "/threads2.vtu");
+  EXPECT_TRUE(r.points == m.points);
+  EXPECT_TRUE(r.cells == m.cells);
+}
