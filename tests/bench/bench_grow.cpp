@@ -30,6 +30,7 @@
 
 #include "core/error.hpp"
 #include "core/simd_path.hpp"
+#include "cpu_label.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/node_order.hpp"
 #include "meshing/default_brain.hpp"
@@ -117,18 +118,7 @@ double ns_per_tet_step(std::chrono::steady_clock::time_point t0, const benchmark
 // The CPU model and its vector extensions, printed with every figure.
 std::string cpu_text() {
   static const std::string text = [] {
-    std::string model = "unknown CPU";
-    if (FILE* f = std::fopen("/proc/cpuinfo", "r")) {
-      char line[512];
-      while (std::fgets(line, sizeof line, f))
-        if (std::strncmp(line, "model name", 10) == 0) {
-          const char* c = std::strchr(line, ':');
-          model = c ? std::string(c + 2) : std::string(line);
-          if (!model.empty() && model.back() == '\n') model.pop_back();
-          break;
-        }
-      std::fclose(f);
-    }
+    const std::string model = cpu_model_name();
     std::string v;
     for (SimdPath p : {SimdPath::avx2, SimdPath::avx512})
       if (simd_path_supported(p)) v += std::string(" ") + simd_path_name(p);

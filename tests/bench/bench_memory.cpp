@@ -8,28 +8,12 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
-#include <cstdio>
-#include <cstring>
 #include <string>
 #include <vector>
 
-namespace {
+#include "cpu_label.hpp"
 
-std::string cpu_model() {
-  std::string model = "unknown CPU";
-  if (FILE* f = std::fopen("/proc/cpuinfo", "r")) {
-    char line[512];
-    while (std::fgets(line, sizeof line, f))
-      if (std::strncmp(line, "model name", 10) == 0) {
-        const char* c = std::strchr(line, ':');
-        model = c ? std::string(c + 2) : std::string(line);
-        if (!model.empty() && model.back() == '\n') model.pop_back();
-        break;
-      }
-    std::fclose(f);
-  }
-  return model;
-}
+namespace {
 
 void BM_Triad(benchmark::State& st) {
   const std::size_t mib = static_cast<std::size_t>(st.range(0));
@@ -47,7 +31,7 @@ void BM_Triad(benchmark::State& st) {
   st.counters["GB_per_s"] = benchmark::Counter(24.0 * static_cast<double>(n) / 1e9,
                                                benchmark::Counter::kIsIterationInvariantRate);
   st.SetLabel(std::to_string(mib) + " MiB, " + std::to_string(threads) + " thread(s), " +
-              cpu_model());
+              cpu_model_name());
 }
 
 }  // namespace

@@ -107,16 +107,27 @@ TEST(PointTriangleDistance, DegenerateTrianglesStayFinite) {
 // ---------------------------------------------------------------------------
 // Spatial hash
 
-TEST(SpatialHash, ReportsEveryOverlappingBoxOnce) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(0, 10), s(0, 3);
-  const int nb = 300;
-  Points lo(nb, 3), hi(nb, 3);
+namespace {
+// nb random boxes with corners in [0, 10]^3 and sides up to `size`, drawn
+// from rng (which the caller's queries then continue).
+void random_boxes(std::mt19937& rng, int nb, double size, Points& lo, Points& hi) {
+  std::uniform_real_distribution<double> u(0, 10), s(0, size);
+  lo.resize(nb, 3);
+  hi.resize(nb, 3);
   for (int b = 0; b < nb; ++b)
     for (int k = 0; k < 3; ++k) {
       lo(b, k) = u(rng);
       hi(b, k) = lo(b, k) + s(rng);
     }
+}
+}  // namespace
+
+TEST(SpatialHash, ReportsEveryOverlappingBoxOnce) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 10), s(0, 3);
+  const int nb = 300;
+  Points lo, hi;
+  random_boxes(rng, nb, 3.0, lo, hi);
   const SpatialHash grid(lo, hi, 0.7);
   for (int q = 0; q < 200; ++q) {
     Eigen::RowVector3d qlo(u(rng) - 1, u(rng) - 1, u(rng) - 1);
@@ -142,14 +153,8 @@ TEST(SpatialHash, AfterSkipsTheLowerBoxesOnly) {
   // b > after of the plain query, in the same order.
   for (const auto& [cell, size] : {std::pair{0.7, 3.0}, std::pair{0.005, 0.012}}) {
     std::mt19937 rng(5);
-    std::uniform_real_distribution<double> u(0, 10), s(0, size);
-    const int nb = 300;
-    Points lo(nb, 3), hi(nb, 3);
-    for (int b = 0; b < nb; ++b)
-      for (int k = 0; k < 3; ++k) {
-        lo(b, k) = u(rng);
-        hi(b, k) = lo(b, k) + s(rng);
-      }
+    Points lo, hi;
+    random_boxes(rng, 300, size, lo, hi);
     const SpatialHash grid(lo, hi, cell);
     for (int q = 0; q < 50; ++q) {
       const Eigen::RowVector3d qlo = lo.row(q).array() - size / 4,
