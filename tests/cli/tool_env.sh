@@ -33,6 +33,12 @@ run_grow() {
 mode=$(sed -n 's/.*\[\(.*\)\].*/\1/p' /sys/kernel/mm/transparent_hugepage/enabled 2>/dev/null || echo never)
 mode=${mode:-never}
 echo "transparent huge pages: $mode"
+# A sanitizer build allocates through its own runtime, which glibc's tunable
+# does not reach: the environment is still checked, the pages are not.
+if ldd "$BIN/grow" 2>/dev/null | grep -Eq 'lib(asan|tsan)'; then
+  mode=never
+  echo "grow is a sanitizer build (its malloc is the sanitizer's): huge pages not checked"
+fi
 
 run_grow
 grep -qx 'OMP_WAIT_POLICY=passive' env.txt || fail "no passive wait policy: $(grep OMP env.txt)"
