@@ -26,7 +26,11 @@ run_grow() {
   [ "${rss:-0}" -gt 30000 ] || { kill "$pid" 2>/dev/null; fail "grow did not reach 30 MB resident ($rss kB)"; }
   sleep 0.3
   tr '\0' '\n' <"/proc/$pid/environ" >env.txt
-  awk '/^AnonHugePages:/ { print $2 }' "/proc/$pid/smaps_rollup" >huge.txt
+  if [ -r "/proc/$pid/smaps_rollup" ]; then
+    awk '/^AnonHugePages:/ { print $2 + 0 }' "/proc/$pid/smaps_rollup" >huge.txt
+  else
+    echo 0 >huge.txt
+  fi
   kill "$pid"
   wait "$pid" 2>/dev/null || true
 }
@@ -35,6 +39,10 @@ mode=${mode:-never}
 echo "transparent huge pages: $mode"
 # A sanitizer build allocates through its own runtime, which glibc's tunable
 # does not reach: the environment is still checked, the pages are not.
+if [ "$mode" != never ] && [ ! -r /proc/self/smaps_rollup ]; then
+  mode=never
+  echo "this kernel has no /proc/PID/smaps_rollup: huge pages not checked"
+fi
 if ldd "$BIN/grow" 2>/dev/null | grep -Eq 'lib(asan|tsan)'; then
   mode=never
   echo "grow is a sanitizer build (its malloc is the sanitizer's): huge pages not checked"
