@@ -55,7 +55,10 @@ for try in 1 2 3 4 5; do
   pid=$!
   gpid=
   for _ in $(seq 1 400); do gpid=$(grow_of $pid) && break; sleep 0.02; done
-  [ -n "$gpid" ] && kill "$gpid" 2>/dev/null
+  # The grow may end between finding and killing it: a failed kill is a
+  # miss (the next try starts over), not the end of this test (under set -e
+  # the last command of an && list would end it, silently).
+  if [ -n "$gpid" ]; then kill "$gpid" 2>/dev/null || true; fi
   if ! wait $pid; then killed=1; break; fi
 done
 [ $killed -eq 1 ] || fail "could not interrupt the pipeline during grow in 5 tries"

@@ -1,5 +1,9 @@
 # Sourced by tests/cli/*.sh. Each test runs in a fresh temporary folder.
 set -euo pipefail
+# A command that ends a test through set -e names itself, so that no test
+# fails with an empty log (pipeline_demo_small once did: a kill that lost a
+# race with the process it aimed at).
+trap 'echo "FAIL: ${BASH_SOURCE[0]}:$LINENO: \"$BASH_COMMAND\" exited $?" >&2' ERR
 BIN=${FOLDKIT_BIN:?FOLDKIT_BIN not set (run through tests/run.sh)}
 SHARED=${FOLDKIT_SHARED:-}
 PY=/usr/bin/python3
