@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text_tokens.hpp"
 
 namespace foldkit {
 
@@ -59,14 +60,8 @@ CsvColumns read_csv_columns(const std::string& text, const std::string& source,
                   std::to_string(ncols));
     for (std::size_t k = 0; k < names.size(); ++k) {
       const std::string& c = cells[static_cast<std::size_t>(col[k])];
-      std::size_t used = 0;
-      double v = 0.0;
-      try {
-        v = std::stod(c, &used);
-      } catch (const std::exception&) {
-        used = 0;  // out of range: std::stod throws for 1e999 as for "abc"
-      }
-      if (used == 0 || used != c.size())
+      double v = 0.0;  // the whole cell, in any locale (core/text_tokens)
+      if (!parse_double(c, v))
         throw Error(where + ": column " + names[k] + ": '" + c + "' is not a number");
       if (!std::isfinite(v))
         throw Error(where + ": column " + names[k] + " is not finite (" + c + ")");

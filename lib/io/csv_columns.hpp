@@ -4,7 +4,8 @@
 // Blank lines and lines starting with '#' are skipped; the first other line
 // is the header. Cells are split at commas and trimmed of blanks and CR.
 // Every data row has as many cells as the header, and every chosen cell is a
-// finite number written in full (no trailing text). Errors name
+// finite number written in full (no trailing text; parsed by parse_double,
+// core/text_tokens.hpp, whatever the locale). Errors name
 // source:line, the column and the cell.
 #pragma once
 #include <string>

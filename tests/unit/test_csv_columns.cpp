@@ -41,7 +41,8 @@ TEST(CsvColumns, MalformedTablesNameLineColumnAndCell) {
   EXPECT_EQ(error_of("a,b,c\n1,2\n", {"a"}), "t.csv:2: 2 columns, the header has 3");
   EXPECT_EQ(error_of("a,b\n1,2x\n", {"b"}), "t.csv:2: column b: '2x' is not a number");
   EXPECT_EQ(error_of("a,b\n1,\n", {"b"}), "t.csv:2: column b: '' is not a number");
-  EXPECT_EQ(error_of("a,b\n1,1e999\n", {"b"}), "t.csv:2: column b: '1e999' is not a number");
+  EXPECT_EQ(error_of("a,b\n1,1e999\n", {"b"}), "t.csv:2: column b is not finite (1e999)");
+  EXPECT_EQ(error_of("a,b\n1,1.2.3\n", {"b"}), "t.csv:2: column b: '1.2.3' is not a number");
   EXPECT_EQ(error_of("a,b\n1,inf\n", {"b"}), "t.csv:2: column b is not finite (inf)");
   EXPECT_EQ(error_of("a,b\nnan,1\n", {"a", "b"}), "t.csv:2: column a is not finite (nan)");
   EXPECT_EQ(error_of("# only a comment\n\n", {"a"}), "t.csv: empty table (no header)");
