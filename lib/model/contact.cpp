@@ -111,7 +111,6 @@ Contact::Contact(const Tris& surface_faces, Eigen::Index num_points, double a, d
       side_[i] = s < -0.5 * a_ ? -1 : (s > 0.5 * a_ ? 1 : 0);
     }
   }
-  rest_edge_offset_.assign(static_cast<std::size_t>(edges_.rows()) + 1, 0);  // none without X
   if (reference_.rows() == num_points_) find_rest_pairs();
 }
 
@@ -158,9 +157,6 @@ void Contact::find_rest_pairs() {
     });
   }
   std::sort(rest_edge_pairs_.begin(), rest_edge_pairs_.end());
-  rest_edge_offset_.assign(static_cast<std::size_t>(ne) + 1, 0);
-  for (const auto& [first, second] : rest_edge_pairs_) ++rest_edge_offset_[first + 1];
-  for (Eigen::Index i = 0; i < ne; ++i) rest_edge_offset_[i + 1] += rest_edge_offset_[i];
 }
 
 void Contact::check_rows(const Points& m, const char* what) const {
@@ -293,19 +289,15 @@ void Contact::rebuild_edge_pairs(const Points& anchor) {
           if (((lo.row(i) - hi.row(e)).array() > hs).any() ||
               ((lo.row(e) - hi.row(i)).array() > hs).any())
             return;
-          // Edges closer than the edge gap in the reference are a fine patch of
-          // one sheet, not two surfaces meeting: left to the node-triangle pairs
-          // (docs/design.md section 4.7). Looked up among edge i's own rest
-          // pairs, before the distance: on a folded brain most candidates are
-          // such same-sheet neighbours.
-          const auto rb = rest_edge_pairs_.begin() + rest_edge_offset_[static_cast<std::size_t>(i)];
-          const auto re =
-              rest_edge_pairs_.begin() + rest_edge_offset_[static_cast<std::size_t>(i) + 1];
-          if (rb != re && std::binary_search(rb, re, std::make_pair(static_cast<int>(i), e)))
-            return;
           const SegmentClosest c = segment_segment_distance(row3(anchor, a0), row3(anchor, a1),
                                                             row3(anchor, b0), row3(anchor, b1));
           if (!(c.distance < hs)) return;
+          // Edges closer than the edge gap in the reference are a fine patch of
+          // one sheet, not two surfaces meeting: left to the node-triangle pairs
+          // (docs/design.md section 4.7).
+          if (std::binary_search(rest_edge_pairs_.begin(), rest_edge_pairs_.end(),
+                                 std::make_pair(static_cast<int>(i), e)))
+            return;
           out.emplace_back(e, c.distance);
         },
         static_cast<int>(i));

@@ -245,9 +245,6 @@ class Contact {
   // edges_, first < second) closer than edge_gap(), sorted.
   std::vector<RestPair> rest_pairs_;
   std::vector<std::pair<int, int>> rest_edge_pairs_;
-  // #E + 1: the rest edge pairs whose first edge is i are
-  // rest_edge_pairs_[rest_edge_offset_[i] .. rest_edge_offset_[i + 1]).
-  std::vector<int> rest_edge_offset_;
   // The pairs sorted by (anchor distance, index), for the prefix of add_forces.
   std::vector<NearPair> pair_near_, edge_near_;
 };
