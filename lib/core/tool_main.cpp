@@ -3,11 +3,11 @@
 
 #include <sys/stat.h>
 #include <unistd.h>
-#include <cstring>
 
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>

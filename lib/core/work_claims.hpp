@@ -38,8 +38,6 @@ class WorkClaims {
   // backs of the others. False when the whole loop is claimed.
   bool next(int me, int& lo, int& hi);
 
-  int parts() const { return parts_; }
-
  private:
   // One part's unclaimed range: front in the low 32 bits, back in the high.
   struct alignas(64) Part {
