@@ -104,17 +104,23 @@ $(W)/%/spangy34.json: $(W)/%/surf34.vtu $(BIN)/spangy
 	@$(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
 
 ifeq ($(SET),fine)
-all: $(R)/runs.csv $(R)/convergence.md $(R)/richardson.md
+all: $(R)/runs.csv $(R)/convergence.md $(R)/richardson.md results/convergence/speed_accuracy.png
 else
-all: $(R)/runs.csv $(R)/speed_accuracy.png $(R)/convergence.md $(R)/ladder_GA34.png $(R)/richardson.md
+all: $(R)/runs.csv $(R)/convergence.md $(R)/ladder_GA34.png $(R)/richardson.md
 endif
 
 $(R)/runs.csv: $(CASES:%=$(W)/%/run.json) $(COLLECT)
 	@mkdir -p $(R)
 	@VARY=$(VARY_SPACING) $(COLLECT) $(CASES:%=$(W)/%/run.json) > $@.tmp && mv $@.tmp $@
 
-$(R)/speed_accuracy.png: $(R)/runs.csv pipelines/convergence/speed_accuracy.gp
-	@gnuplot -e "runs='$(R)/runs.csv'; out='$@.tmp.png'" pipelines/convergence/speed_accuracy.gp && mv $@.tmp.png $@
+# Error against cost of every option (issue 13): both grids of the default
+# brain against one best estimate per measure, and the slab's element study.
+ifeq ($(SET),fine)
+SLAB_TABLE := results/validation/elements_table.tsv
+results/convergence/speed_accuracy.png: results/convergence/runs.csv $(R)/runs.csv $(SLAB_TABLE) \
+    pipelines/convergence/speed_accuracy.sh pipelines/convergence/speed_accuracy.gp $(BIN)/richardson
+	@pipelines/convergence/speed_accuracy.sh $(BIN) results/convergence/runs.csv $(R)/runs.csv $(SLAB_TABLE) $@
+endif
 
 $(R)/convergence.md: $(R)/runs.csv pipelines/convergence/table.sh
 	@VARY=$(VARY_SPACING) pipelines/convergence/table.sh $(R)/runs.csv > $@.tmp && mv $@.tmp $@

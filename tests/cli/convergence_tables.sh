@@ -35,4 +35,11 @@ grep -q '| 2.48 | spacing dt-scale 3 | gix34 | .* | converging | 2.00 | 0.8 |' t
 grep -q '| 2.48 | spacing dt-scale 3 | fold34 | .* | converging | 1.50 | 1000 |' table.md ||
   fail "folding power row wrong: $(grep fold34 table.md)"
 grep -q '| spacing |' table.md && fail "a two-mesh ladder got a row: $(cat table.md)"
+# The speed-accuracy chart measures every run against the Richardson limits
+# of the dt-scale 3 ladder: the laws' limits 200 ml, 0.8 and 1000.
+bash "$root/pipelines/convergence/speed_accuracy.sh" "$BIN" runs.csv runs.csv \
+  "$root/results/validation/elements_table.tsv" chart.png 2>refs.txt
+grep -Eq 'volume 200(\.0*)? \(Richardson\), GI-1 0\.8(0*[0-9]?)? \(Richardson\), B4\+B5\+B6 1000(\.0*[0-9]?)? \(Richardson\)' refs.txt ||
+  fail "speed-accuracy references wrong: $(cat refs.txt)"
+[ "$(head -c 4 chart.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "chart.png is not a PNG"
 echo ok
