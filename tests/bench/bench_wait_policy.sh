@@ -47,7 +47,7 @@ table() {
   done
   for s in $settings; do
     a=$(median <"$tmp/t1.$s") b=$(median <"$tmp/t2.$s")
-    printf '%-16s %10.3f %10.3f %8.2f\n' "$s" "$a" "$b" "$(echo "$a / $b" | bc -l)"
+    printf '%-16s %10.3f %10.3f %8.2f\n' "$s" "$a" "$b" "$(awk -v a="$a" -v b="$b" 'BEGIN { print a / b }')"
   done
 }
 
