@@ -74,7 +74,7 @@ std::optional<State> read_checkpoint(const std::string& path, const CheckpointTa
   why.clear();
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) return std::nullopt;
-  const Mesh m = read_mesh(path);
+  const Mesh m = read_state_mesh(path);  // as stored: see state_io.hpp
   const double hi = m.field_or("checkpoint_source_hi", -1);
   const double lo = m.field_or("checkpoint_source_lo", -1);
   const double to = m.field_or("checkpoint_to_step", -1);

@@ -132,18 +132,18 @@ State state_from_mesh(const Mesh& m) {
   return s;
 }
 
-State read_state(const std::string& path) {
-  // read_mesh_as_stored names the file in its own errors; only the checks
-  // need the frame here (one frame per layer, docs/design.md section 2.3).
-  // No orientation repair: a state's points are the current positions, and
-  // a tet inverted by the deformation must keep the node order of its
-  // reference (positive reference volume); read_mesh would swap two of its
-  // nodes and make the next segment refuse what the continuous run goes on
-  // with.
+Mesh read_state_mesh(const std::string& path) {
+  // read_mesh_as_stored names the file in its own errors; validate needs the
+  // frame here (one frame per layer, docs/design.md section 2.3).
   Mesh m = read_mesh_as_stored(path);
-  const std::string where = "reading " + (path == "-" ? std::string("stdin") : path);
-  with_context(where, [&] { validate(m); });
-  return with_context(where, [&] { return state_from_mesh(m); });
+  with_context("reading " + (path == "-" ? std::string("stdin") : path), [&] { validate(m); });
+  return m;
+}
+
+State read_state(const std::string& path) {
+  const Mesh m = read_state_mesh(path);
+  return with_context("reading " + (path == "-" ? std::string("stdin") : path),
+                      [&] { return state_from_mesh(m); });
 }
 
 void write_state(const State& s, const std::string& path) {

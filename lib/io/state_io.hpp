@@ -35,6 +35,13 @@ namespace foldkit {
 Mesh state_to_mesh(const State& s);
 State state_from_mesh(const Mesh& m);
 
+// The container of a state file (or a checkpoint) as stored: validated
+// (indices, finite values) but not re-oriented. A state's points are the
+// current positions, and a tet the deformation inverted must keep the node
+// order of its reference; read_mesh's orientation repair would swap two of
+// its nodes (docs/design.md section 3.2). Errors name the file.
+Mesh read_state_mesh(const std::string& path);
+
 // Read/write a state file; errors carry "reading <path>" context.
 State read_state(const std::string& path);
 void write_state(const State& s, const std::string& path);

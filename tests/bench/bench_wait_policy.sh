@@ -22,7 +22,7 @@ cleanup() {
 trap cleanup EXIT
 "$bin/mesh-prep" -q --threads 1 -o "$tmp/brain.vtu" || exit 1
 
-# one RUN THREADS SETTING: grow's loop seconds
+# one THREADS SETTING: grow's loop seconds
 one() {
   local policy=${2%%:*} spin=${2#*:}
   (
