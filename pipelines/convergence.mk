@@ -51,7 +51,10 @@ FINE_DT ?= 3
 FINE_LADDER_2.48 ?= 0.032 0.027 0.022 0.018 0.015
 FINE_HI ?= 2.48
 FINE_DT1 ?= H2.48_s0.027 H2.48_s0.022
-fine_cases = $(foreach s,$(FINE_LADDER_$(1)),H$(1)_s$(s)_dt$(FINE_DT))
+# FINE_HC (mm): a contact distance fixed in the model's length instead of
+# 0.2 a (grow --contact-distance-mm; cases H<hi>_s<spacing>_dt<x>_hc<mm>).
+FINE_HC ?=
+fine_cases = $(foreach s,$(FINE_LADDER_$(1)),H$(1)_s$(s)_dt$(FINE_DT)$(if $(FINE_HC),_hc$(FINE_HC)))
 ifeq ($(SET),fine)
 CASES := $(foreach h,$(FINE_HI),$(call fine_cases,$(h))) $(FINE_DT1)
 else
@@ -67,6 +70,8 @@ spacing_of = $(patsubst s%,%,$(word 2,$(subst _, ,$(1))))
 var_of     = $(word 3,$(subst _, ,$(1)))
 dt_of      = $(or $(patsubst dt%,%,$(filter dt%,$(call var_of,$(1)))),1)
 rho_of     = $(or $(patsubst rho%,%,$(filter rho%,$(call var_of,$(1)))),0.01)
+hc_of      = $(patsubst hc%,%,$(filter hc%,$(subst _, ,$(1))))
+hc_opt     = $(if $(call hc_of,$(1)),--contact-distance-mm $(call hc_of,$(1)))
 TIME = /usr/bin/time -f "%e %U %S" -o
 
 define case_rules
@@ -77,7 +82,7 @@ $(W)/$(1)/GA22.vtu: $(BIN)/mesh-prep
 $(W)/$(1)/GA29.vtu: $(W)/$(1)/GA22.vtu $(BIN)/grow
 	@$(call step,$(1): grow 22 -> 29 GW)
 	@$(TIME) $$(@D)/grow29.time $(BIN)/grow $$< --to-ga 29 --thickness-mm $(call hi_of,$(1)) \
-	  --dt-scale $(call dt_of,$(1)) --density $(call rho_of,$(1)) --report $$(@D)/grow29.json $(Q) -o $$@
+	  --dt-scale $(call dt_of,$(1)) --density $(call rho_of,$(1)) $(call hc_opt,$(1)) --report $$(@D)/grow29.json $(Q) -o $$@
 $(W)/$(1)/GA34.vtu: $(W)/$(1)/GA29.vtu $(BIN)/grow
 	@$(call step,$(1): grow 29 -> 34 GW)
 	@$(TIME) $$(@D)/grow34.time $(BIN)/grow $$< --to-ga 34 --report $$(@D)/grow34.json $(Q) -o $$@

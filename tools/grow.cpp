@@ -34,13 +34,13 @@ struct Options {
   int max_substep_level = kMaxSubstepLevel;
   bool override_params = false;
   // Option values in the units users type (mm for thicknesses).
-  double thickness_mm = 2.48, thickening_mm = 0.3;
+  double thickness_mm = 2.48, thickening_mm = 0.3, contact_distance_mm = 0.0;
   ModelParams given;  // bound to the options (model units)
   bool no_contact = false;
   std::string bll = "wang";
   Option *o_thick = nullptr, *o_thicken = nullptr, *o_alpha = nullptr, *o_mug = nullptr,
          *o_muw = nullptr, *o_bulk = nullptr, *o_rho = nullptr, *o_damp = nullptr, *o_dts = nullptr,
-         *o_noc = nullptr, *o_bll = nullptr, *o_kc = nullptr;
+         *o_noc = nullptr, *o_bll = nullptr, *o_kc = nullptr, *o_hc = nullptr;
 } opt;
 
 std::string num(double v) {
@@ -53,6 +53,7 @@ ParamMergeInput param_input(const State& s) {
   in.values = opt.given;
   in.values.thickness_initial = mm_to_model(opt.thickness_mm);
   in.values.thickening = mm_to_model(opt.thickening_mm);
+  in.values.contact_distance = mm_to_model(opt.contact_distance_mm);
   in.values.contact = !opt.no_contact;
   in.values.bll_model = parse_bll_model(opt.bll);
   ParamsGiven& g = in.given;
@@ -66,6 +67,7 @@ ParamMergeInput param_input(const State& s) {
   g.damping = opt.o_damp->count() > 0;
   g.dt_scale = opt.o_dts->count() > 0;
   g.contact_stiffness = opt.o_kc->count() > 0;
+  g.contact_distance = opt.o_hc->count() > 0;
   g.contact = opt.o_noc->count() > 0;
   g.bll_model = opt.o_bll->count() > 0;
   in.stored = s.params_set ? &s.params : nullptr;
@@ -198,6 +200,10 @@ void usage(App& app) {
   opt.o_kc = app.add_option("--contact-stiffness", opt.given.contact_stiffness,
                             "contact penalty stiffness kc / K (force kc a^2 (hc - d) / hc)")
                  ->capture_default_str();
+  opt.o_hc = app.add_option("--contact-distance-mm", opt.contact_distance_mm,
+                            "contact distance hc, mm (first segment); 0: 0.2 a, a length of the "
+                            "mesh (Tallinen's); a fixed value makes the sulcal gap the model's")
+                 ->capture_default_str();
   opt.o_noc = app.add_flag("--no-contact", opt.no_contact,
                            "disable self-contact and the midplane constraint");
   opt.o_bll =
@@ -275,9 +281,9 @@ void run() {
     // On the first segment: surfaces closer than hc in the stress-free reference keep their rest
     // gap as contact distance (no force at rest, docs/design.md section
     // 4.7): told, since they change what contact does near them.
-    info("contact: " + std::to_string(n) +
-         " surface node-triangle pairs are closer than hc = 0.2 a (" + num(sim.contact_distance()) +
-         ") in the reference state: their rest gaps are their contact distance "
+    info("contact: " + std::to_string(n) + " surface node-triangle pairs are closer than hc = " +
+         (s.params.contact_distance > 0 ? "" : "0.2 a = ") + num(sim.contact_distance()) +
+         " in the reference state: their rest gaps are their contact distance "
          "(docs/design.md section 4.7)");
   State scratch;  // the checkpoint's state, filled from sim at each checkpoint
   const auto on_step = [&](long long n) {
@@ -313,9 +319,10 @@ void run() {
          ") between steps " + std::to_string(sub.first_step) + " and " +
          std::to_string(sub.last_step));
   if (!opt.report.empty()) {
-    const GrowSegment g{
+    GrowSegment g{
         opt.input,      opt.output,     ga_from,          opt.to_ga, n0,       n1,        dt,
         s.mesh_spacing, sim.num_tets(), sim.num_points(), secs,      inverted, stability, sub};
+    g.contact_distance = sim.contact_distance();
     write_file_atomic(opt.report, json_with_provenance(grow_report(g).dump(2) + "\n"));
   }
   // The output holds everything the checkpoint did; a kill before this line

@@ -53,7 +53,7 @@ std::uint64_t state_fingerprint(const State& s) {
   if (s.params_set) {
     const ModelParams& p = s.params;
     for (double v : {p.thickness_initial, p.thickening, p.alpha, p.mu_grey, p.mu_white, p.bulk,
-                     p.density, p.damping, p.dt_scale, p.contact_stiffness})
+                     p.density, p.damping, p.dt_scale, p.contact_stiffness, p.contact_distance})
       f.value(v);
     f.value(static_cast<long long>(p.contact));
     f.value(static_cast<long long>(p.bll_model == BllModel::Wang ? 0 : 1));

@@ -70,6 +70,7 @@ Mesh state_to_mesh(const State& s) {
     m.set_field("param_dt_scale", p.dt_scale);
     m.set_field("param_contact", p.contact ? 1.0 : 0.0);
     m.set_field("param_contact_stiffness", p.contact_stiffness);
+    m.set_field("param_contact_distance", p.contact_distance);
     m.set_field("param_bll_model", p.bll_model == BllModel::Wang ? 0.0 : 1.0);
   }
   return m;
@@ -127,6 +128,9 @@ State state_from_mesh(const Mesh& m) {
     // Absent in states written before the option existed: the documented default (docs/design.md
     // section 4).
     p.contact_stiffness = m.field_or("param_contact_stiffness", 10.0);
+    p.contact_distance = m.field_or("param_contact_distance", 0.0);
+    if (!(p.contact_distance >= 0.0) || !std::isfinite(p.contact_distance))
+      throw Error("field data 'param_contact_distance' must be >= 0 and finite");
     p.bll_model = m.field("param_bll_model") == 0.0 ? BllModel::Wang : BllModel::Tallinen;
   }
   return s;

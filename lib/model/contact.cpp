@@ -67,13 +67,13 @@ Eigen::Vector3d row3(const Points& x, int i) {
 
 Contact::Contact(const Tris& surface_faces, Eigen::Index num_points, double a, double bulk,
                  int hemispheres, int midplane_axis, double midplane_offset,
-                 const Points& X_reference, double stiffness_factor)
+                 const Points& X_reference, double stiffness_factor, double contact_distance)
     : faces_(surface_faces),
       num_points_(num_points),
       a_(a),
       bulk_(bulk),
-      hs_(0.6 * a),
-      hc_(0.2 * a),
+      hs_(std::max(0.6 * a, 3.0 * (contact_distance > 0.0 ? contact_distance : 0.2 * a))),
+      hc_(contact_distance > 0.0 ? contact_distance : 0.2 * a),
       kc_(stiffness_factor * bulk),
       hemispheres_(hemispheres),
       axis_(midplane_axis),
@@ -82,6 +82,9 @@ Contact::Contact(const Tris& surface_faces, Eigen::Index num_points, double a, d
   if (!(stiffness_factor > 0.0) || !std::isfinite(stiffness_factor))
     throw Error("contact: stiffness factor kc/K = " + std::to_string(stiffness_factor) +
                 " is not positive");
+  if (!(contact_distance >= 0.0) || !std::isfinite(contact_distance))
+    throw Error("contact: contact distance hc = " + std::to_string(contact_distance) +
+                " is negative or not finite");
   if (!(a > 0.0) || !std::isfinite(a))
     throw Error("contact: mesh spacing a = " + std::to_string(a) + " is not positive");
   if (!(bulk > 0.0) || !std::isfinite(bulk))

@@ -94,10 +94,12 @@ class Contact {
   //   rest gaps and sides; with any other row count (allowed only when
   //   hemispheres = 1) every pair has g = hc and no rest side.
   // stiffness_factor: kc / K (docs/design.md section 4: 10).
+  // contact_distance: hc, model units; 0 (the default) is 0.2 a. The
+  //   proximity skin is hs = max(0.6 a, 3 hc).
   // Throws Error naming the problem for out-of-range indices or parameters.
   Contact(const Tris& surface_faces, Eigen::Index num_points, double a, double bulk,
           int hemispheres, int midplane_axis, double midplane_offset, const Points& X_reference,
-          double stiffness_factor = 10.0);
+          double stiffness_factor = 10.0, double contact_distance = 0.0);
 
   // True if there is no anchor yet or any surface node of x (#V x 3) is more
   // than 0.5 (hs - hc) from its anchor position.

@@ -21,6 +21,7 @@ nlohmann::ordered_json grow_report(const GrowSegment& g) {
   j["steps"] = steps;
   j["dt"] = g.dt;
   j["mesh_spacing"] = g.mesh_spacing;
+  j["contact_distance"] = g.contact_distance;
   j["tets"] = g.tets;
   j["nodes"] = g.nodes;
   j["wall_s"] = g.wall_s;

@@ -17,14 +17,15 @@ struct GrowSegment {
   double dt = 0;                         // time step, model units
   double mesh_spacing = 0;               // a, model units
   Eigen::Index tets = 0, nodes = 0;
-  double wall_s = 0;          // wall time of the time loop, s
-  long inverted_tets = 0;     // in the output state
-  StabilityReport stability;  // its numbers (not its messages) are reported
-  SubstepStats substeps;      // docs/design.md section 4.8
+  double wall_s = 0;            // wall time of the time loop, s
+  long inverted_tets = 0;       // in the output state
+  StabilityReport stability;    // its numbers (not its messages) are reported
+  SubstepStats substeps;        // docs/design.md section 4.8
+  double contact_distance = 0;  // hc, model units (0 without contact)
 };
 
 // Keys in this order: input, output, GA_from, GA_to, step_from, step_to,
-// steps (step_to - step_from), dt, mesh_spacing, tets, nodes, wall_s,
+// steps (step_to - step_from), dt, mesh_spacing, contact_distance, tets, nodes, wall_s,
 // ns_per_tet_step (1e9 wall_s / (steps tets), 0 for no steps),
 // inverted_tets, min_altitude_over_a, min_nodal_length_over_a,
 // dt_scale_estimate, dt_scale_bound, substepped_steps, substeps,

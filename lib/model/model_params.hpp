@@ -16,6 +16,9 @@ struct ModelParams {
   double dt_scale = 1.0;  // dt = 0.05 dt_scale sqrt(density a^2 / bulk)
   bool contact = true;
   double contact_stiffness = 10.0;  // kc / K
+  // hc, model units; 0: 0.2 a (Tallinen's, a length of the mesh). A fixed
+  // value makes the sulcal gap a length of the model (docs/design.md 4.7).
+  double contact_distance = 0.0;
   BllModel bll_model = BllModel::Wang;
 };
 

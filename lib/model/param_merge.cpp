@@ -40,6 +40,8 @@ constexpr Item kItems[] = {
     {"--dt-scale", &ModelParams::dt_scale, &ParamsGiven::dt_scale, 1, "", false},
     {"--contact-stiffness", &ModelParams::contact_stiffness, &ParamsGiven::contact_stiffness, 1, "",
      false},
+    {"--contact-distance-mm", &ModelParams::contact_distance, &ParamsGiven::contact_distance,
+     kMmPerModelUnit, " mm", true},
 };
 
 }  // namespace

@@ -14,7 +14,7 @@ namespace foldkit {
 struct ParamsGiven {
   bool thickness_initial = false, thickening = false, alpha = false, mu_grey = false,
        mu_white = false, bulk = false, density = false, damping = false, dt_scale = false,
-       contact_stiffness = false, contact = false, bll_model = false;
+       contact_stiffness = false, contact_distance = false, contact = false, bll_model = false;
 };
 
 struct ParamMergeInput {

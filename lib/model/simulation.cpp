@@ -98,7 +98,8 @@ Simulation::Simulation(const State& s, long long start_step)
   if (p_.contact) {
     contact_ =
         std::make_unique<Contact>(boundary_faces(tets_), X_.rows(), a_, p_.bulk, s.hemispheres,
-                                  s.midplane_axis, s.midplane_offset, X_, p_.contact_stiffness);
+                                  s.midplane_axis, s.midplane_offset, X_, p_.contact_stiffness,
+                                  p_.contact_distance);
     if (s.contact_anchor.rows() > 0)
       contact_->rebuild(permute_rows(s.contact_anchor, order_.old_of_new));
   }

@@ -15,6 +15,7 @@ TEST(GrowReport, KeysValuesAndOrder) {
   g.step_to = 110;  // 100 steps
   g.dt = 0.5;
   g.mesh_spacing = 0.25;
+  g.contact_distance = 0.05;
   g.tets = 50;
   g.nodes = 20;
   g.wall_s = 2;
@@ -38,6 +39,7 @@ TEST(GrowReport, KeysValuesAndOrder) {
   EXPECT_EQ(j.dump(),
             "{\"input\":\"a.vtu\",\"output\":\"b.vtu\",\"GA_from\":22.0,\"GA_to\":23.0,"
             "\"step_from\":10,\"step_to\":110,\"steps\":100,\"dt\":0.5,\"mesh_spacing\":0.25,"
+            "\"contact_distance\":0.05,"
             "\"tets\":50,\"nodes\":20,\"wall_s\":2.0,\"ns_per_tet_step\":400000.0,"
             "\"inverted_tets\":3,\"min_altitude_over_a\":0.4,\"min_nodal_length_over_a\":0.2,"
             "\"dt_scale_estimate\":1.5,\"dt_scale_bound\":4.0,\"substepped_steps\":7,"

@@ -138,3 +138,23 @@ TEST(ParamMerge, OutOfRangeStoredValueSaysWhereItCameFrom) {
   in.source = "s.vtu";
   EXPECT_EQ(refusal<UsageError>(in), "--bulk -3: must be positive and finite (stored in 's.vtu')");
 }
+
+TEST(ParamMerge, ContactDistanceIsFixedByTheFirstSegment) {
+  // mm on the command line, model units stored; 0 (0.2 a) allowed; a later
+  // segment with another value is refused naming it, in mm.
+  ModelParams stored;
+  stored.contact_distance = 0.12 / 59.0;
+  ParamMergeInput in;
+  in.stored = &stored;
+  in.source = "s29.vtu";
+  in.values.contact_distance = 0.0;
+  in.given.contact_distance = true;
+  EXPECT_EQ(refusal<Error>(in),
+            "parameters differ from those stored in 's29.vtu' (set by its first grow segment): "
+            "--contact-distance-mm 0 mm (state: 0.12 mm); pass --override-params to change them "
+            "mid-run");
+  in.stored = nullptr;
+  EXPECT_EQ(merge_params(in).params.contact_distance, 0.0);
+  in.values.contact_distance = -0.1 / 59.0;
+  EXPECT_EQ(refusal<UsageError>(in), "--contact-distance-mm -0.1: must be >= 0");
+}

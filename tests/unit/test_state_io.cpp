@@ -12,7 +12,9 @@
 #include <string>
 
 #include "grow_test_mesh.hpp"
+#include "core/error.hpp"
 #include "io/checkpoint.hpp"
+#include "io/mesh_io.hpp"
 #include "io/state_io.hpp"
 #include "mesh/boundary.hpp"
 
@@ -75,4 +77,29 @@ TEST(StateIo, CheckpointKeepsTheReferenceOrderToo) {
   std::remove(path.c_str());
   ASSERT_TRUE(r.has_value()) << why;
   expect_reference_order(s, *r);
+}
+
+TEST(StateIo, ContactDistanceIsStoredAndOlderStatesReadTheDefault) {
+  // The parameter's field round-trips; a state written before it existed
+  // (no param_contact_distance) reads 0, the 0.2 a default; a negative value
+  // is an error naming the field.
+  State s = foldkit::testing::grid_state(3, 0.1);
+  s.params_set = true;
+  s.params.contact_distance = 0.0123;
+  const std::string path = temp_path("hc.vtu");
+  write_state(s, path);
+  EXPECT_EQ(read_state(path).params.contact_distance, 0.0123);
+  Mesh m = state_to_mesh(s);
+  m.field_data.erase("param_contact_distance");
+  write_mesh(m, path, "vtu");
+  EXPECT_EQ(read_state(path).params.contact_distance, 0.0);
+  m.set_field("param_contact_distance", -1.0);
+  write_mesh(m, path, "vtu");
+  try {
+    read_state(path);
+    ADD_FAILURE() << "negative contact distance accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("param_contact_distance"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
 }
