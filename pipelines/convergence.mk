@@ -91,7 +91,7 @@ $(W)/$(1)/table.csv: $(foreach g,29 34,$(W)/$(1)/surf$(g).vtu $(W)/$(1)/gi$(g).j
 	  --csv $$@ $(Q) > /dev/null
 $(W)/$(1)/run.json: $(W)/$(1)/table.csv $(W)/$(1)/GA34.vtu pipelines/convergence/run_json.sh
 	@pipelines/convergence/run_json.sh $(W)/$(1) $(1) $(call hi_of,$(1)) $(call spacing_of,$(1)) \
-	  $(call dt_of,$(1)) $(call rho_of,$(1)) > $$@.tmp && mv $$@.tmp $$@
+	  $(call dt_of,$(1)) $(call rho_of,$(1)) $(call hc_of,$(1)) > $$@.tmp && mv $$@.tmp $$@
 endef
 $(foreach c,$(CASES),$(eval $(call case_rules,$(c))))
 

@@ -3,7 +3,8 @@
 # against the reference run of the same thickness: the finest surface spacing
 # at --density 0.01 and --dt-scale 1 (or below, if the finest mesh needed a
 # smaller step); a spacing ladder at a larger step (family "spacing dt-scale
-# X") against its own finest mesh. VARY (default 0.05): the spacing of the dt-scale variations.
+# X", with " hc <mm> mm" when the contact distance was fixed by
+# --contact-distance-mm) against its own finest mesh. VARY (default 0.05): the spacing of the dt-scale variations.
 # Columns: family (spacing, dt-scale or density: the varied parameter), the
 # settings, H/a (initial cortical thickness over the model mesh spacing), cost,
 # measures at 29 and 34 GW, errors e_<measure>_<ga> = |x - x_ref| / |x_ref|
@@ -16,9 +17,10 @@ jq -s -r --argjson vary "${VARY:-0.05}" '
   def b6: (.B6 // 0);
   def fold: .B4 + .B5 + b6;
   def rel(a; b): if b == 0 then null else ((a - b) / b | fabs) end;
+  def hc: if (.hc_mm // null) == null then "" else " hc \(.hc_mm) mm" end;
   def family: if .dt_scale != 1 and .spacing == $vary then "dt-scale"
               elif .density != 0.01 then "density"
-              elif .dt_scale > 1 then "spacing dt-scale \(.dt_scale)" else "spacing" end;
+              elif .dt_scale > 1 then "spacing dt-scale \(.dt_scale)\(hc)" else "spacing" end;
   # Reference: the finest spacing at density 0.01 and dt-scale <= 1 (a finest
   # mesh that needs a smaller step to stay stable still counts as finest).
   (map(select(.dt_scale <= 1 and .density == 0.01)) | group_by(.hi_mm)
@@ -26,9 +28,9 @@ jq -s -r --argjson vary "${VARY:-0.05}" '
   # A ladder at a larger step (family "spacing dt-scale X") has its own
   # finest mesh as reference.
   | (map(select(.dt_scale > 1 and .spacing != $vary and .density == 0.01))
-   | group_by([.hi_mm, .dt_scale])
-   | map({key: "\(.[0].hi_mm) \(.[0].dt_scale)", value: min_by(.spacing)}) | from_entries) as $refdt
-  | def ref: if (family | startswith("spacing dt-scale")) then $refdt["\(.hi_mm) \(.dt_scale)"]
+   | group_by([.hi_mm, .dt_scale, (.hc_mm // null)])
+   | map({key: "\(.[0].hi_mm) \(.[0].dt_scale)\(.[0] | hc)", value: min_by(.spacing)}) | from_entries) as $refdt
+  | def ref: if (family | startswith("spacing dt-scale")) then $refdt["\(.hi_mm) \(.dt_scale)\(hc)"]
              else $ref1[.hi_mm | tostring] end;
   (["case", "family", "hi_mm", "spacing", "mesh_spacing", "h_over_a", "dt_scale", "density",
       "tets", "nodes", "steps34", "cpu29_s", "cpu34_s", "inverted34", "ref",
