@@ -4,11 +4,11 @@
 # own finest reference, and the table gives back the order of the law.
 source "${BASH_SOURCE%/*}/helpers/common.sh"
 root=$(cd "${BASH_SOURCE%/*}/../.." && pwd)
-# run NAME SPACING DT: GI - 1 = 0.8 - 40 a^2 and B4+B5+B6 = 1000 - 5e4 a^1.5
+# run NAME SPACING DT [HC_MM]: GI - 1 = 0.8 - 40 a^2 and B4+B5+B6 = 1000 - 5e4 a^1.5
 # at 34 GW (B6 null at 29 GW: counted 0), volume 200 + a.
 run() {
-  jq -n --arg c "$1" --argjson s "$2" --argjson dt "$3" '
-    {case: $c, hi_mm: 2.48, spacing: $s, dt_scale: $dt, density: 0.01, mesh_spacing: $s,
+  jq -n --arg c "$1" --argjson s "$2" --argjson dt "$3" --argjson hc "${4:-null}" '
+    {case: $c, hi_mm: 2.48, spacing: $s, dt_scale: $dt, density: 0.01, hc_mm: $hc, mesh_spacing: $s,
      tets: 1000, nodes: 300, steps34: 10, cpu29_s: 1, cpu34_s: (0.01 / ($s * $s)), inverted34: 0,
      ga29: {volume_ml: 100, gi: 1.1, B4: 1, B5: 2, B6: null},
      ga34: {volume_ml: (200 + $s), gi: (1.8 - 40 * $s * $s),
@@ -20,11 +20,16 @@ run H2.48_s0.03 0.03 1
 run H2.48_s0.032_dt3 0.032 3
 run H2.48_s0.024_dt3 0.024 3
 run H2.48_s0.018_dt3 0.018 3
+# A finer run with a fixed contact distance is a ladder of its own, not the
+# dt-scale 3 ladder's reference.
+run H2.48_s0.015_dt3_hc0.12 0.015 3 0.12
 bash "$root/pipelines/convergence/collect.sh" ./*.json >runs.csv
 # Families and references: the dt-scale 3 rows against their own finest (0.018).
 awk -F, 'NR > 1 { gsub(/"/, ""); print $1, $2, $15 }' runs.csv >fam.txt
 grep -qx 'H2.48_s0.024_dt3 spacing dt-scale 3 H2.48_s0.018_dt3' fam.txt ||
   fail "dt-scale 3 ladder not its own family: $(cat fam.txt)"
+grep -qx 'H2.48_s0.015_dt3_hc0.12 spacing dt-scale 3 hc 0.12 mm H2.48_s0.015_dt3_hc0.12' fam.txt ||
+  fail "fixed-hc run not its own family: $(cat fam.txt)"
 grep -qx 'H2.48_s0.04 spacing H2.48_s0.03' fam.txt || fail "dt-scale 1 reference wrong: $(cat fam.txt)"
 pipelines_out=$(bash "$root/pipelines/convergence/richardson.sh" "$BIN" runs.csv)
 echo "$pipelines_out" >table.md
