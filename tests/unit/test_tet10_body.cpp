@@ -1,3 +1,6 @@
+// GCC 12 false positive (-Wmaybe-uninitialized) inside Eigen's AVX-512 packet
+// code on -march=native builds of an AVX-512 machine.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 // Quadratic 10-node tets (lib/model/tet10_body): patch test (a homogeneous
 // deformation gives the exact energy and stress), rigid rotation and
 // stress-free growth give no force, forces are minus the energy gradient,
