@@ -269,7 +269,9 @@ void Contact::rebuild_edge_pairs(const Points& anchor) {
   // Same skin argument as the node-triangle lists: every point of an edge is
   // a convex combination of its two vertices, so while no surface node has
   // moved more than 0.5 (hs - hc) a pair's distance has changed by at most
-  // hs - hc, and every edge pair now closer than hc is in the list.
+  // hs - hc, and every edge pair now closer than the edge gap is in a list
+  // of radius edge_gap + hs - hc (0.5 a at the defaults, not hs = 0.6 a:
+  // edge pairs act only below 0.5 hc).
   const Eigen::Index ne = edges_.rows();
   Points lo, hi;
   const double extent_sum = cell_boxes(edges_, anchor, lo, hi);
@@ -277,7 +279,7 @@ void Contact::rebuild_edge_pairs(const Points& anchor) {
   const SpatialHash grid(lo, hi, cell);
   // Per edge: (later edge, distance at the anchor), sorted by edge.
   std::vector<std::vector<std::pair<int, double>>> lists(static_cast<std::size_t>(ne));
-  const double hs = hs_;
+  const double r = edge_list_radius();
   const std::ptrdiff_t nep = static_cast<std::ptrdiff_t>(ne);
 #pragma omp parallel for schedule(dynamic, 64) if (nep > kMinParallel)
   for (std::ptrdiff_t i = 0; i < nep; ++i) {
@@ -285,16 +287,16 @@ void Contact::rebuild_edge_pairs(const Points& anchor) {
     std::vector<std::pair<int, double>>& out = lists[static_cast<std::size_t>(i)];
     // Each unordered pair once, listed under its first edge: e > i only.
     grid.query(
-        lo.row(i).array() - hs, hi.row(i).array() + hs,
+        lo.row(i).array() - r, hi.row(i).array() + r,
         [&](int e) {
           const int b0 = edges_(e, 0), b1 = edges_(e, 1);
           if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return;  // adjacent edges
-          if (((lo.row(i) - hi.row(e)).array() > hs).any() ||
-              ((lo.row(e) - hi.row(i)).array() > hs).any())
+          if (((lo.row(i) - hi.row(e)).array() > r).any() ||
+              ((lo.row(e) - hi.row(i)).array() > r).any())
             return;
           const SegmentClosest c = segment_segment_distance(row3(anchor, a0), row3(anchor, a1),
                                                             row3(anchor, b0), row3(anchor, b1));
-          if (!(c.distance < hs)) return;
+          if (!(c.distance < r)) return;
           // Edges closer than the edge gap in the reference are a fine patch of
           // one sheet, not two surfaces meeting: left to the node-triangle pairs
           // (docs/design.md section 4.7).

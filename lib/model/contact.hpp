@@ -158,6 +158,10 @@ class Contact {
   double rebuild_distance() const { return 0.5 * (hs_ - hc_); }
   // Contact distance of the edge-edge pairs, kEdgeGapFraction hc.
   double edge_gap() const { return kEdgeGapFraction * hc_; }
+  // Radius of the edge-pair lists: edge_gap() + (hs - hc), the smallest
+  // that still holds every edge pair closer than edge_gap() until the next
+  // rebuild (each of the four end nodes moves at most rebuild_distance()).
+  double edge_list_radius() const { return edge_gap() + (hs_ - hc_); }
 
  private:
   struct PairLaw {

@@ -913,7 +913,7 @@ TEST(Contact, EdgePairsSkipAdjacentEdgesAndMatchBruteForce) {
         continue;
       if (segment_segment_distance(row3(s.x, E(i, 0)), row3(s.x, E(i, 1)), row3(s.x, E(e, 0)),
                                    row3(s.x, E(e, 1)))
-              .distance < c.hs())
+              .distance < c.edge_list_radius())
         want.insert({i, e});
     }
   std::set<std::pair<int, int>> got;
