@@ -32,6 +32,14 @@ Q := --quiet --force --threads 1
 SPANGY_OPTS ?= --eigenpairs 1500
 COLLECT := pipelines/convergence/collect.sh
 
+# The ladder of issue 13 is measured at 29, 32 and 34 GW (29 -> 32 -> 34
+# chains to the bytes of 29 -> 34); the issue-7 grid at 29 and 34.
+ifeq ($(SET),fine)
+MEASURED_GA := 29 32 34
+else
+MEASURED_GA := 29 34
+endif
+
 # case name -> Hi (mm), surface spacing (model units), dt-scale, density.
 # s<spacing>: spacing ladder; *_dt<x>, *_rho<x>: variations on the 0.05 mesh.
 LADDER_2.48 ?= 0.08 0.065 0.05 0.04 0.032 0.027 0.022
@@ -83,11 +91,20 @@ $(W)/$(1)/GA29.vtu: $(W)/$(1)/GA22.vtu $(BIN)/grow
 	@$(call step,$(1): grow 22 -> 29 GW)
 	@$(TIME) $$(@D)/grow29.time $(BIN)/grow $$< --to-ga 29 --thickness-mm $(call hi_of,$(1)) \
 	  --dt-scale $(call dt_of,$(1)) --density $(call rho_of,$(1)) $(call hc_opt,$(1)) --report $$(@D)/grow29.json $(Q) -o $$@
+ifeq ($(SET),fine)
+$(W)/$(1)/GA32.vtu: $(W)/$(1)/GA29.vtu $(BIN)/grow
+	@$(call step,$(1): grow 29 -> 32 GW)
+	@$(TIME) $$(@D)/grow32.time $(BIN)/grow $$< --to-ga 32 --report $$(@D)/grow32.json $(Q) -o $$@
+$(W)/$(1)/GA34.vtu: $(W)/$(1)/GA32.vtu $(BIN)/grow
+	@$(call step,$(1): grow 32 -> 34 GW)
+	@$(TIME) $$(@D)/grow34.time $(BIN)/grow $$< --to-ga 34 --report $$(@D)/grow34.json $(Q) -o $$@
+else
 $(W)/$(1)/GA34.vtu: $(W)/$(1)/GA29.vtu $(BIN)/grow
 	@$(call step,$(1): grow 29 -> 34 GW)
 	@$(TIME) $$(@D)/grow34.time $(BIN)/grow $$< --to-ga 34 --report $$(@D)/grow34.json $(Q) -o $$@
-$(W)/$(1)/table.csv: $(foreach g,29 34,$(W)/$(1)/surf$(g).vtu $(W)/$(1)/gi$(g).json $(W)/$(1)/spangy$(g).json) $(BIN)/study-table
-	@$(BIN)/study-table $(foreach g,29 34,$(call hi_of,$(1)),$(W)/$(1)/surf$(g).vtu,$(W)/$(1)/gi$(g).json,$(W)/$(1)/spangy$(g).json) \
+endif
+$(W)/$(1)/table.csv: $(foreach g,$(MEASURED_GA),$(W)/$(1)/surf$(g).vtu $(W)/$(1)/gi$(g).json $(W)/$(1)/spangy$(g).json) $(BIN)/study-table
+	@$(BIN)/study-table $(foreach g,$(MEASURED_GA),$(call hi_of,$(1)),$(W)/$(1)/surf$(g).vtu,$(W)/$(1)/gi$(g).json,$(W)/$(1)/spangy$(g).json) \
 	  --csv $$@ $(Q) > /dev/null
 $(W)/$(1)/run.json: $(W)/$(1)/table.csv $(W)/$(1)/GA34.vtu pipelines/convergence/run_json.sh
 	@pipelines/convergence/run_json.sh $(W)/$(1) $(1) $(call hi_of,$(1)) $(call spacing_of,$(1)) \
@@ -97,6 +114,12 @@ $(foreach c,$(CASES),$(eval $(call case_rules,$(c))))
 
 $(W)/%/surf29.vtu: $(W)/%/GA29.vtu $(BIN)/surface-extract
 	@$(BIN)/surface-extract $< --bll-model wang $(Q) -o $@
+$(W)/%/surf32.vtu: $(W)/%/GA32.vtu $(BIN)/surface-extract
+	@$(BIN)/surface-extract $< --bll-model wang $(Q) -o $@
+$(W)/%/gi32.json: $(W)/%/surf32.vtu $(BIN)/gi
+	@$(BIN)/gi $< $(Q) -o $@
+$(W)/%/spangy32.json: $(W)/%/surf32.vtu $(BIN)/spangy
+	@$(BIN)/spangy $< $(SPANGY_OPTS) $(Q) -o $@
 $(W)/%/surf34.vtu: $(W)/%/GA34.vtu $(BIN)/surface-extract
 	@$(BIN)/surface-extract $< --bll-model wang $(Q) -o $@
 $(W)/%/gi29.json: $(W)/%/surf29.vtu $(BIN)/gi
