@@ -96,10 +96,9 @@ Simulation::Simulation(const State& s, long long start_step)
       body_(X_, tets_, normal_, y_, mask_, p_) {
   if (!(dt_ > 0) || !std::isfinite(dt_)) throw Error("time step is not positive and finite");
   if (p_.contact) {
-    contact_ =
-        std::make_unique<Contact>(boundary_faces(tets_), X_.rows(), a_, p_.bulk, s.hemispheres,
-                                  s.midplane_axis, s.midplane_offset, X_, p_.contact_stiffness,
-                                  p_.contact_distance);
+    contact_ = std::make_unique<Contact>(boundary_faces(tets_), X_.rows(), a_, p_.bulk,
+                                         s.hemispheres, s.midplane_axis, s.midplane_offset, X_,
+                                         p_.contact_stiffness, p_.contact_distance);
     if (s.contact_anchor.rows() > 0)
       contact_->rebuild(permute_rows(s.contact_anchor, order_.old_of_new));
   }
