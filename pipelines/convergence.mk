@@ -34,10 +34,13 @@ COLLECT := pipelines/convergence/collect.sh
 
 # The ladder of issue 13 is measured at 29, 32 and 34 GW (29 -> 32 -> 34
 # chains to the bytes of 29 -> 34); the issue-7 grid at 29 and 34.
+# FROM34: the state the last segment starts from.
 ifeq ($(SET),fine)
 MEASURED_GA := 29 32 34
+FROM34 := 32
 else
 MEASURED_GA := 29 34
+FROM34 := 29
 endif
 
 # case name -> Hi (mm), surface spacing (model units), dt-scale, density.
@@ -91,18 +94,12 @@ $(W)/$(1)/GA29.vtu: $(W)/$(1)/GA22.vtu $(BIN)/grow
 	@$(call step,$(1): grow 22 -> 29 GW)
 	@$(TIME) $$(@D)/grow29.time $(BIN)/grow $$< --to-ga 29 --thickness-mm $(call hi_of,$(1)) \
 	  --dt-scale $(call dt_of,$(1)) --density $(call rho_of,$(1)) $(call hc_opt,$(1)) --report $$(@D)/grow29.json $(Q) -o $$@
-ifeq ($(SET),fine)
 $(W)/$(1)/GA32.vtu: $(W)/$(1)/GA29.vtu $(BIN)/grow
 	@$(call step,$(1): grow 29 -> 32 GW)
 	@$(TIME) $$(@D)/grow32.time $(BIN)/grow $$< --to-ga 32 --report $$(@D)/grow32.json $(Q) -o $$@
-$(W)/$(1)/GA34.vtu: $(W)/$(1)/GA32.vtu $(BIN)/grow
-	@$(call step,$(1): grow 32 -> 34 GW)
+$(W)/$(1)/GA34.vtu: $(W)/$(1)/GA$(FROM34).vtu $(BIN)/grow
+	@$(call step,$(1): grow $(FROM34) -> 34 GW)
 	@$(TIME) $$(@D)/grow34.time $(BIN)/grow $$< --to-ga 34 --report $$(@D)/grow34.json $(Q) -o $$@
-else
-$(W)/$(1)/GA34.vtu: $(W)/$(1)/GA29.vtu $(BIN)/grow
-	@$(call step,$(1): grow 29 -> 34 GW)
-	@$(TIME) $$(@D)/grow34.time $(BIN)/grow $$< --to-ga 34 --report $$(@D)/grow34.json $(Q) -o $$@
-endif
 $(W)/$(1)/table.csv: $(foreach g,$(MEASURED_GA),$(W)/$(1)/surf$(g).vtu $(W)/$(1)/gi$(g).json $(W)/$(1)/spangy$(g).json) $(BIN)/study-table
 	@$(BIN)/study-table $(foreach g,$(MEASURED_GA),$(call hi_of,$(1)),$(W)/$(1)/surf$(g).vtu,$(W)/$(1)/gi$(g).json,$(W)/$(1)/spangy$(g).json) \
 	  --csv $$@ $(Q) > /dev/null

@@ -63,6 +63,11 @@ Eigen::Vector3d row3(const Points& x, int i) {
   return x.row(i).transpose();
 }
 
+// hc: the given contact distance, or 0.2 a when it is 0 (Tallinen's).
+double resolved_hc(double a, double contact_distance) {
+  return contact_distance > 0.0 ? contact_distance : 0.2 * a;
+}
+
 }  // namespace
 
 Contact::Contact(const Tris& surface_faces, Eigen::Index num_points, double a, double bulk,
@@ -72,8 +77,8 @@ Contact::Contact(const Tris& surface_faces, Eigen::Index num_points, double a, d
       num_points_(num_points),
       a_(a),
       bulk_(bulk),
-      hs_(std::max(0.6 * a, 3.0 * (contact_distance > 0.0 ? contact_distance : 0.2 * a))),
-      hc_(contact_distance > 0.0 ? contact_distance : 0.2 * a),
+      hs_(std::max(0.6 * a, 3.0 * resolved_hc(a, contact_distance))),
+      hc_(resolved_hc(a, contact_distance)),
       kc_(stiffness_factor * bulk),
       hemispheres_(hemispheres),
       axis_(midplane_axis),
