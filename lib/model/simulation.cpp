@@ -186,7 +186,8 @@ void Simulation::set_max_substep_level(int level) {
 
 double Simulation::deformed_bound_ratio() {
   if (!(bound_ref_ > 0)) bound_ref_ = dt_scale_bounds(tet_stability(X_, tets_), a_, p_).refuse;
-  const double now = dt_scale_bounds(tet_stability(x_, tets_, true), a_, p_).refuse;
+  const double now =
+      dt_scale_bounds(tet_stability(x_, tets_, stability_scratch_, true), a_, p_).refuse;
   return now / bound_ref_;
 }
 

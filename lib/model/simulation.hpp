@@ -42,6 +42,7 @@
 #include "model/elastic_body.hpp"
 #include "model/state.hpp"
 #include "model/substep.hpp"
+#include "model/tet_stability.hpp"
 
 namespace foldkit {
 
@@ -150,6 +151,7 @@ class Simulation {
   std::vector<double> mass_;  // #V node masses rho Vn0(t), for the contact stiffness bound
   int max_level_ = kMaxSubstepLevel;
   double bound_ref_ = 0;  // refusal bound of the reference mesh, computed when first needed
+  TetStabilityScratch stability_scratch_;  // deformed_bound_ratio's working arrays
   SubstepStats stats_;
 };
 

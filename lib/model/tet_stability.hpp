@@ -23,6 +23,8 @@
 #pragma once
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "mesh/mesh.hpp"
 #include "model/model_params.hpp"
 
@@ -59,7 +61,7 @@ struct TetStability {
 };
 
 // X #V by 3 reference positions (model units), T #T by 4 vertex indices.
-// One pass over the tets, in order, and one over the nodes (deterministic).
+// The tets' terms, then their sums per node in tet order (deterministic).
 // Nodes used by no tet are skipped; a flat or inverted tet gives altitude
 // and nodal length 0. Throws Error when T is empty or an index is out of
 // range. skip_nonpositive (for a deformed mesh, X = current positions):
@@ -68,6 +70,21 @@ struct TetStability {
 // slope (docs/design.md section 4.6), not the unbounded stiffness of a flat
 // tet in this estimate.
 TetStability tet_stability(const Points& X, const Tets& T, bool skip_nonpositive = false);
+
+// Working arrays of the form below, kept between calls so that a call on a
+// large mesh allocates nothing: per tet vol / 4 and its corners' V / h^2
+// terms (5 #T), per node the sums and a flat flag (#V each).
+struct TetStabilityScratch {
+  std::vector<double> terms, vn, stiff;
+  std::vector<char> flat;
+};
+
+// The same, with its working arrays kept in scratch; grow's deformed-mesh
+// bound, computed at every sub-stepped base step. The tets are processed in
+// parallel (fixed chunks of tets, minima merged in tet order), the nodal
+// sums added in tet order: the same bits for any thread count.
+TetStability tet_stability(const Points& X, const Tets& T, TetStabilityScratch& scratch,
+                           bool skip_nonpositive = false);
 
 // The dt-scale at which grow's dt equals the CFL limit h / c of a length h
 // (model units) in a mesh of spacing a (model units).

@@ -1,10 +1,21 @@
 // tet_stability and dt_scale_bounds against closed forms.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "model/tet_stability.hpp"
+#include "support/test_shapes.hpp"
 
 using namespace foldkit;
 
@@ -101,4 +112,149 @@ TEST(TetStability, CflDtScale) {
   const double nodal = cfl_dt_scale(0.02, 0.1, p);
   EXPECT_NEAR(b.refuse, std::max(altitude, 6.0 * nodal), 1e-12);
   EXPECT_NEAR(b.estimate, std::min(3.0 * nodal, 0.5 * altitude), 1e-12);
+}
+
+namespace {
+// A jittered box of 6 x 5 x 5 cubes (900 tets, 252 nodes; 8 copies are more
+// than one chunk of the parallel form), with a few tets pressed
+// flat or inverted and one NaN coordinate, so that every branch of the
+// serial pass is taken.
+struct BoxMesh {
+  Points X;
+  Tets T;
+};
+BoxMesh jittered_box(int copies, std::uint64_t seed = 12345) {
+  const Mesh box = test_tet_box(6, 5, 5, Eigen::Vector3d::Zero(), Eigen::Vector3d(1.2, 1, 1));
+  BoxMesh m;
+  const Eigen::Index nv = box.points.rows(), nt = box.cells.rows();
+  m.X.resize(nv * copies, 3);
+  m.T.resize(nt * copies, 4);
+  std::uint64_t s = seed;
+  auto uniform = [&] {  // deterministic, in [-1, 1)
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(s >> 11) / 4503599627370496.0 - 1.0;
+  };
+  for (int c = 0; c < copies; ++c) {
+    for (Eigen::Index i = 0; i < nv; ++i)
+      for (int d = 0; d < 3; ++d)
+        m.X(c * nv + i, d) = box.points(i, d) + c * 2.0 * (d == 0) + 0.04 * uniform();
+    for (Eigen::Index t = 0; t < nt; ++t)
+      for (int k = 0; k < 4; ++k) m.T(c * nt + t, k) = static_cast<int>(c * nv + box.cells(t, k));
+  }
+  // Invert a few tets by moving one corner through its opposite face, and
+  // flatten one exactly.
+  for (Eigen::Index t : {Eigen::Index(17), Eigen::Index(nt + 300), Eigen::Index(5 * nt + 2)}) {
+    if (t >= m.T.rows()) continue;
+    const Eigen::RowVector3d c =
+        (m.X.row(m.T(t, 1)) + m.X.row(m.T(t, 2)) + m.X.row(m.T(t, 3))) / 3.0;
+    m.X.row(m.T(t, 0)) = c + 0.3 * (c - m.X.row(m.T(t, 0)));
+  }
+  m.X.row(m.T(40, 0)) = (m.X.row(m.T(40, 1)) + m.X.row(m.T(40, 2))) / 2.0;
+  return m;
+}
+
+// The serial pass as it stood before the parallel form (commit 3c6fb9a),
+// kept here as the reference the library must reproduce bit for bit.
+TetStability reference_pass(const Points& X, const Tets& T, bool skip_nonpositive) {
+  if (T.rows() == 0) throw Error("tet stability: no tetrahedra");
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  TetStability r;
+  r.min_altitude = r.min_edge = r.min_volume = r.min_nodal_length = inf;
+  std::vector<double> vn(static_cast<std::size_t>(X.rows()), 0.0),
+      stiff(static_cast<std::size_t>(X.rows()), 0.0);
+  std::vector<char> flat(static_cast<std::size_t>(X.rows()), 0);
+  static constexpr int kFace[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (Eigen::Index t = 0; t < T.rows(); ++t) {
+    Eigen::Vector3d p[4];
+    for (int k = 0; k < 4; ++k) {
+      const int i = T(t, k);
+      if (i < 0 || i >= X.rows())
+        throw Error("tet " + std::to_string(t) + ": vertex index " + std::to_string(i) +
+                    " out of range");
+      p[k] = X.row(i).transpose();
+    }
+    const double vol = (p[1] - p[0]).dot((p[2] - p[0]).cross(p[3] - p[0])) / 6.0;
+    if (skip_nonpositive && !(vol > 0)) {
+      ++r.nonpositive;
+      r.min_volume = std::min(r.min_volume, vol);
+      continue;
+    }
+    double area[4], amax = 0;
+    for (int k = 0; k < 4; ++k) {
+      const auto& f = kFace[k];  // the face opposite vertex k
+      area[k] = 0.5 * (p[f[1]] - p[f[0]]).cross(p[f[2]] - p[f[0]]).norm();
+      amax = std::max(amax, area[k]);
+    }
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) r.min_edge = std::min(r.min_edge, (p[j] - p[i]).norm());
+    // A flat or inverted tet has altitude 0 (as unstable as a flat one;
+    // orientation is reported by min_volume). NaN coordinates count as worst.
+    double h = amax > 0 ? 3.0 * std::max(vol, 0.0) / amax : 0.0;
+    if (std::isnan(h)) h = 0.0;
+    if (h < r.min_altitude) {
+      r.min_altitude = h;
+      r.worst_tet = t;
+    }
+    r.min_volume = std::min(r.min_volume, vol);
+    r.nonpositive += !(vol > 0);
+    for (int k = 0; k < 4; ++k) {
+      const auto n = static_cast<std::size_t>(T(t, k));
+      if (!(vol > 0)) {
+        flat[n] = 1;
+        continue;
+      }
+      vn[n] += vol / 4.0;
+      stiff[n] += area[k] * area[k] / (9.0 * vol);  // V / h_k^2 with h_k = 3 V / area_k
+    }
+  }
+  for (std::size_t n = 0; n < vn.size(); ++n) {
+    if (!flat[n] && !(stiff[n] > 0)) continue;  // used by no tet
+    const double h = flat[n] ? 0.0 : std::sqrt(vn[n] / stiff[n]);
+    if (h < r.min_nodal_length || std::isnan(h)) {
+      r.min_nodal_length = std::isnan(h) ? 0.0 : h;
+      r.worst_node = static_cast<Eigen::Index>(n);
+    }
+  }
+  return r;
+}
+
+void expect_same_bits(const TetStability& a, const TetStability& b) {
+  EXPECT_EQ(std::memcmp(&a.min_altitude, &b.min_altitude, sizeof(double)), 0);
+  EXPECT_EQ(a.worst_tet, b.worst_tet);
+  EXPECT_EQ(std::memcmp(&a.min_edge, &b.min_edge, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&a.min_volume, &b.min_volume, sizeof(double)), 0);
+  EXPECT_EQ(a.nonpositive, b.nonpositive);
+  EXPECT_EQ(std::memcmp(&a.min_nodal_length, &b.min_nodal_length, sizeof(double)), 0);
+  EXPECT_EQ(a.worst_node, b.worst_node);
+}
+}  // namespace
+
+// tet_stability (parallel since grow computes it at every sub-stepped base
+// step) gives the former serial pass's bits for 1 and 2 threads, on meshes
+// with flat, inverted and NaN tets and in both modes; the figures themselves
+// are pinned by the closed-form tests above.
+TEST(TetStability, ParallelFormIsTheSerialPassBitForBit) {
+  // Several jitters: a rounding change in one node's sums shows in the
+  // minimum only when that node is the worst one.
+  for (std::uint64_t seed = 1; seed <= 13; ++seed) {
+    const int copies = seed == 13 ? 8 : 1;
+    BoxMesh m = jittered_box(copies, seed);
+    TetStabilityScratch scratch;
+    for (bool with_nan : {false, true}) {
+      if (with_nan) m.X(m.T(60, 2), 1) = std::nan("");
+      for (bool skip : {false, true}) {
+        const TetStability serial = reference_pass(m.X, m.T, skip);
+        EXPECT_GT(serial.nonpositive, 0);
+        for (int threads : {1, 2}) {
+          omp_set_num_threads(threads);
+          SCOPED_TRACE("seed " + std::to_string(seed) + ", copies " + std::to_string(copies) +
+                       ", NaN " + std::to_string(with_nan) + ", skip " + std::to_string(skip) +
+                       ", threads " + std::to_string(threads));
+          expect_same_bits(tet_stability(m.X, m.T, scratch, skip), serial);
+          expect_same_bits(tet_stability(m.X, m.T, skip), serial);
+        }
+      }
+    }
+  }
+  omp_set_num_threads(1);
 }
