@@ -319,10 +319,22 @@ void run() {
          ") between steps " + std::to_string(sub.first_step) + " and " +
          std::to_string(sub.last_step));
   if (!opt.report.empty()) {
-    GrowSegment g{
-        opt.input,      opt.output,     ga_from,          opt.to_ga, n0,       n1,        dt,
-        s.mesh_spacing, sim.num_tets(), sim.num_points(), secs,      inverted, stability, sub};
-    g.contact_distance = sim.contact_distance();
+    GrowSegment g{opt.input,
+                  opt.output,
+                  ga_from,
+                  opt.to_ga,
+                  n0,
+                  n1,
+                  dt,
+                  s.mesh_spacing,
+                  sim.num_tets(),
+                  sim.num_points(),
+                  secs,
+                  inverted,
+                  stability,
+                  sub,
+                  sim.contact_distance(),
+                  sim.contact_counts()};
     write_file_atomic(opt.report, json_with_provenance(grow_report(g).dump(2) + "\n"));
   }
   // The output holds everything the checkpoint did; a kill before this line

@@ -54,6 +54,18 @@ void active_in_pair_order(const std::vector<PairResult>& scratch, std::size_t n,
   });
 }
 
+// The order of the pairs of add_forces' prefix: by anchor distance, then index.
+template <class Near>
+bool by_anchor_distance(const Near& l, const Near& r) {
+  return l.distance < r.distance || (l.distance == r.distance && l.pair < r.pair);
+}
+
+// update() re-anchors every surface node when more than this fraction of
+// them moved: measured on the default brain 34 -> 36 GW (8-58% of the nodes
+// moved per update; a partial update of a fifth of them took about as long
+// as a full rebuild) against the 2M-tet 0.0125 mesh (0.01-0.25%).
+constexpr double kFullRebuildFraction = 0.2;
+
 // Margin, in units of a, of the skip test in add_forces: far above the
 // rounding of distances between points of size 1 (1e-16), far below any
 // penetration that produces a force worth having.
@@ -187,90 +199,213 @@ void Contact::rebuild(const Points& anchor) {
   for (int n : surface_nodes_)
     if (!anchor.row(n).allFinite())
       throw Error("contact: non-finite position at surface node " + std::to_string(n));
-
-  const Eigen::Index nf = faces_.rows();
-  Points lo, hi;
-  const double extent_sum = cell_boxes(faces_, anchor, lo, hi);
-  const double cell = std::max(3.0 * hs_, nf > 0 ? extent_sum / static_cast<double>(nf) : 0.0);
-  const SpatialHash grid(lo, hi, cell);
-
-  const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(surface_nodes_.size());
-  // Per surface node: (triangle, distance at the anchor), sorted by triangle.
-  std::vector<std::vector<std::pair<int, double>>> lists(surface_nodes_.size());
-  const double hs = hs_;
-#pragma omp parallel for schedule(dynamic, 64) if (ns > kMinParallel)
-  for (std::ptrdiff_t i = 0; i < ns; ++i) {
-    const int node = surface_nodes_[static_cast<std::size_t>(i)];
-    const Eigen::RowVector3d p = anchor.row(node);
-    const Eigen::Vector3d pv = p.transpose();
-    std::vector<std::pair<int, double>>& out = lists[static_cast<std::size_t>(i)];
-    grid.query(p.array() - hs, p.array() + hs, [&](int t) {
-      if (faces_(t, 0) == node || faces_(t, 1) == node || faces_(t, 2) == node) return;
-      // Cheap box test before the exact distance.
-      if (((p - hi.row(t)).array() > hs).any() || ((lo.row(t) - p).array() > hs).any()) return;
-      const ClosestPoint c = point_triangle_distance(
-          pv, row3(anchor, faces_(t, 0)), row3(anchor, faces_(t, 1)), row3(anchor, faces_(t, 2)));
-      if (c.distance < hs) out.emplace_back(t, c.distance);
-    });
-    std::sort(out.begin(), out.end());
-  }
-
-  std::size_t total = 0;
-  for (const auto& l : lists) total += l.size();
+  // Everything anew: every surface node re-anchored, no pair kept.
+  std::vector<char> is_moved(static_cast<std::size_t>(num_points_), 0);
+  for (int n : surface_nodes_) is_moved[static_cast<std::size_t>(n)] = 1;
   pair_node_.clear();
   pair_tri_.clear();
   pair_anchor_distance_.clear();
-  pair_node_.reserve(total);
-  pair_tri_.reserve(total);
-  pair_anchor_distance_.reserve(total);
-  for (std::size_t i = 0; i < lists.size(); ++i)
-    for (const auto& [t, d] : lists[i]) {
-      pair_node_.push_back(surface_nodes_[i]);
-      pair_tri_.push_back(t);
-      pair_anchor_distance_.push_back(d);
-    }
-  // Rest gap of every pair, from the reference positions (the stress-free
-  // state): a function of the pair alone, so a rebuild at a stored anchor
-  // reproduces it and no state is needed beyond X.
-  rest_gap_.assign(pair_node_.size(), hc_);
-  for (std::size_t k = 0; k < pair_node_.size(); ++k) {
-    const auto it = std::lower_bound(rest_pairs_.begin(), rest_pairs_.end(),
-                                     RestPair{pair_node_[k], pair_tri_[k], 0.0});
-    if (it != rest_pairs_.end() && it->node == pair_node_[k] && it->tri == pair_tri_[k])
-      rest_gap_[k] = it->distance;
-  }
-  rebuild_edge_pairs(anchor);
-  // The pairs by anchor distance, with their nodes, for add_forces.
-  pair_near_.resize(pair_node_.size());
-  for (std::size_t k = 0; k < pair_node_.size(); ++k) {
-    const int t = pair_tri_[k];
-    pair_near_[k] = {pair_anchor_distance_[k],
-                     static_cast<int>(k),
-                     {pair_node_[k], faces_(t, 0), faces_(t, 1), faces_(t, 2)}};
-  }
-  edge_near_.resize(edge_first_.size());
-  for (std::size_t k = 0; k < edge_first_.size(); ++k) {
-    const int i = edge_first_[k], e = edge_second_[k];
-    edge_near_[k] = {edge_anchor_distance_[k],
-                     static_cast<int>(k),
-                     {edges_(i, 0), edges_(i, 1), edges_(e, 0), edges_(e, 1)}};
-  }
-  const auto by_distance = [](const NearPair& l, const NearPair& r) {
-    return l.distance < r.distance || (l.distance == r.distance && l.pair < r.pair);
-  };
-  std::sort(pair_near_.begin(), pair_near_.end(), by_distance);
-  std::sort(edge_near_.begin(), edge_near_.end(), by_distance);
+  rest_gap_.clear();
+  edge_first_.clear();
+  edge_second_.clear();
+  edge_anchor_distance_.clear();
+  pair_near_.clear();
+  edge_near_.clear();
   anchor_ = anchor;
+  relist_node_pairs(anchor_, is_moved, surface_nodes_);
+  relist_edge_pairs(anchor_, is_moved);
+  reanchored_ += surface_nodes_.size();
+  ++rebuilds_;
 }
 
-std::size_t Contact::near_prefix(const std::vector<NearPair>& near, double distance) {
-  return static_cast<std::size_t>(
-      std::upper_bound(near.begin(), near.end(), distance,
-                       [](double d, const NearPair& p) { return d < p.distance; }) -
-      near.begin());
+void Contact::update(const Points& x) {
+  if (anchor_.rows() != num_points_) {
+    rebuild(x);
+    return;
+  }
+  check_rows(x, "positions");
+  const double lim2 = reanchor_distance() * reanchor_distance();
+  std::vector<char> is_moved(static_cast<std::size_t>(num_points_), 0);
+  std::vector<int> moved;
+  for (int n : surface_nodes_) {
+    if (!x.row(n).allFinite())
+      throw Error("contact: non-finite position at surface node " + std::to_string(n));
+    if ((x.row(n) - anchor_.row(n)).squaredNorm() > lim2) {
+      is_moved[static_cast<std::size_t>(n)] = 1;
+      moved.push_back(n);
+    }
+  }
+  // When many nodes moved (a coarse mesh grows nearly uniformly between
+  // updates), re-listing their pairs from both sides costs more than
+  // listing all pairs once: every node is re-anchored instead.
+  if (moved.size() > kFullRebuildFraction * static_cast<double>(surface_nodes_.size())) {
+    rebuild(x);
+    return;
+  }
+  for (int n : moved) anchor_.row(n) = x.row(n);
+  relist_node_pairs(anchor_, is_moved, moved);
+  relist_edge_pairs(anchor_, is_moved);
+  reanchored_ += moved.size();
+  ++updates_;
 }
 
-void Contact::rebuild_edge_pairs(const Points& anchor) {
+namespace {
+
+// Merges the kept entries of `near` (those whose pair has a new index in
+// remap, >= 0; already in (distance, index) order, which the monotone
+// remap keeps) with `fresh` (sorted by the same key) into near: the order
+// a sort of all of them gives.
+template <class Near, class Less>
+void merge_near(std::vector<Near>& near, const std::vector<int>& remap, std::vector<Near>& fresh,
+                Less less) {
+  std::size_t k = 0;
+  for (const Near& p : near) {
+    const int to = remap[static_cast<std::size_t>(p.pair)];
+    if (to < 0) continue;
+    near[k] = p;
+    near[k].pair = to;
+    ++k;
+  }
+  near.resize(k);
+  std::sort(fresh.begin(), fresh.end(), less);
+  std::vector<Near> out(near.size() + fresh.size());
+  std::merge(near.begin(), near.end(), fresh.begin(), fresh.end(), out.begin(), less);
+  near.swap(out);
+}
+
+}  // namespace
+
+void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& is_moved,
+                                const std::vector<int>& moved) {
+  const Eigen::Index nf = faces_.rows();
+  auto moved_node = [&](int n) { return is_moved[static_cast<std::size_t>(n)] != 0; };
+  std::vector<char> tri_moved(static_cast<std::size_t>(nf), 0);
+  std::vector<int> moved_tris;
+  for (Eigen::Index t = 0; t < nf; ++t)
+    if (moved_node(faces_(t, 0)) || moved_node(faces_(t, 1)) || moved_node(faces_(t, 2))) {
+      tri_moved[static_cast<std::size_t>(t)] = 1;
+      moved_tris.push_back(static_cast<int>(t));
+    }
+  const bool all_moved = moved.size() == surface_nodes_.size();
+
+  Points lo, hi;
+  const double extent_sum = cell_boxes(faces_, anchor, lo, hi);
+  const double cell = std::max(3.0 * hs_, nf > 0 ? extent_sum / static_cast<double>(nf) : 0.0);
+  const double hs = hs_;
+  // Pair (node, t) at the anchor: the box test, then the exact distance
+  // (the same expressions whichever side of the pair asks).
+  auto listed = [&](int node, int t, double& distance) {
+    if (faces_(t, 0) == node || faces_(t, 1) == node || faces_(t, 2) == node) return false;
+    const Eigen::RowVector3d p = anchor.row(node);
+    // Cheap box test before the exact distance.
+    if (((p - hi.row(t)).array() > hs).any() || ((lo.row(t) - p).array() > hs).any()) return false;
+    distance = point_triangle_distance(p.transpose(), row3(anchor, faces_(t, 0)),
+                                       row3(anchor, faces_(t, 1)), row3(anchor, faces_(t, 2)))
+                   .distance;
+    return distance < hs;
+  };
+  // Per moved node: (triangle, distance) of all its pairs; per moved
+  // triangle: (node, distance) of its pairs with unmoved nodes.
+  std::vector<std::vector<std::pair<int, double>>> by_node(moved.size()), by_tri(moved_tris.size());
+  {
+    const SpatialHash grid(lo, hi, cell);
+    const std::ptrdiff_t nm = static_cast<std::ptrdiff_t>(moved.size());
+#pragma omp parallel for schedule(dynamic, 64) if (nm > kMinParallel)
+    for (std::ptrdiff_t i = 0; i < nm; ++i) {
+      const int node = moved[static_cast<std::size_t>(i)];
+      const Eigen::RowVector3d p = anchor.row(node);
+      auto& out = by_node[static_cast<std::size_t>(i)];
+      grid.query(p.array() - hs, p.array() + hs, [&](int t) {
+        double d;
+        if (listed(node, t, d)) out.emplace_back(t, d);
+      });
+    }
+  }
+  if (!all_moved) {
+    // The unmoved nodes near each moved triangle: a grid of their points.
+    std::vector<int> still;
+    for (int n : surface_nodes_)
+      if (!moved_node(n)) still.push_back(n);
+    Points plo(static_cast<Eigen::Index>(still.size()), 3);
+    for (std::size_t k = 0; k < still.size(); ++k)
+      plo.row(static_cast<Eigen::Index>(k)) = anchor.row(still[k]);
+    const SpatialHash points(plo, plo, cell);
+    const std::ptrdiff_t nt = static_cast<std::ptrdiff_t>(moved_tris.size());
+#pragma omp parallel for schedule(dynamic, 64) if (nt > kMinParallel)
+    for (std::ptrdiff_t i = 0; i < nt; ++i) {
+      const int t = moved_tris[static_cast<std::size_t>(i)];
+      auto& out = by_tri[static_cast<std::size_t>(i)];
+      points.query(lo.row(t).array() - hs, hi.row(t).array() + hs, [&](int k) {
+        const int node = still[static_cast<std::size_t>(k)];
+        double d;
+        if (listed(node, t, d)) out.emplace_back(node, d);
+      });
+    }
+  }
+  // The new pairs, sorted by (node, triangle).
+  struct Fresh {
+    int node, tri;
+    double distance;
+    bool operator<(const Fresh& o) const {
+      return node < o.node || (node == o.node && tri < o.tri);
+    }
+  };
+  std::vector<Fresh> fresh;
+  for (std::size_t i = 0; i < moved.size(); ++i)
+    for (const auto& [t, d] : by_node[i]) fresh.push_back({moved[i], t, d});
+  for (std::size_t i = 0; i < moved_tris.size(); ++i)
+    for (const auto& [n, d] : by_tri[i]) fresh.push_back({n, moved_tris[i], d});
+  std::sort(fresh.begin(), fresh.end());
+
+  // Kept pairs (neither the node nor a vertex re-anchored) merged with the
+  // new ones in (node, triangle) order.
+  const std::size_t np = pair_node_.size();
+  std::vector<int> remap(np, -1);
+  std::vector<int> node, tri;
+  std::vector<double> dist, gap;
+  node.reserve(np + fresh.size());
+  tri.reserve(np + fresh.size());
+  dist.reserve(np + fresh.size());
+  gap.reserve(np + fresh.size());
+  std::vector<NearPair> near_fresh;
+  near_fresh.reserve(fresh.size());
+  std::size_t f = 0;
+  auto take_fresh = [&] {
+    const Fresh& q = fresh[f++];
+    // Rest gap from the reference positions (the stress-free state): a
+    // function of the pair alone, so a rebuild at a stored anchor
+    // reproduces it and no state is needed beyond X.
+    double g = hc_;
+    const auto it =
+        std::lower_bound(rest_pairs_.begin(), rest_pairs_.end(), RestPair{q.node, q.tri, 0.0});
+    if (it != rest_pairs_.end() && it->node == q.node && it->tri == q.tri) g = it->distance;
+    near_fresh.push_back({q.distance,
+                          static_cast<int>(node.size()),
+                          {q.node, faces_(q.tri, 0), faces_(q.tri, 1), faces_(q.tri, 2)}});
+    node.push_back(q.node);
+    tri.push_back(q.tri);
+    dist.push_back(q.distance);
+    gap.push_back(g);
+  };
+  for (std::size_t k = 0; k < np; ++k) {
+    if (moved_node(pair_node_[k]) || tri_moved[static_cast<std::size_t>(pair_tri_[k])]) continue;
+    const Fresh kept{pair_node_[k], pair_tri_[k], 0.0};
+    while (f < fresh.size() && fresh[f] < kept) take_fresh();
+    remap[k] = static_cast<int>(node.size());
+    node.push_back(pair_node_[k]);
+    tri.push_back(pair_tri_[k]);
+    dist.push_back(pair_anchor_distance_[k]);
+    gap.push_back(rest_gap_[k]);
+  }
+  while (f < fresh.size()) take_fresh();
+  pair_node_.swap(node);
+  pair_tri_.swap(tri);
+  pair_anchor_distance_.swap(dist);
+  rest_gap_.swap(gap);
+  merge_near(pair_near_, remap, near_fresh, by_anchor_distance<NearPair>);
+}
+
+void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& is_moved) {
   // Same skin argument as the node-triangle lists: every point of an edge is
   // a convex combination of its two vertices, so while no surface node has
   // moved more than 0.5 (hs - hc) a pair's distance has changed by at most
@@ -278,23 +413,36 @@ void Contact::rebuild_edge_pairs(const Points& anchor) {
   // of radius edge_gap + hs - hc (0.5 a at the defaults, not hs = 0.6 a:
   // edge pairs act only below 0.5 hc).
   const Eigen::Index ne = edges_.rows();
+  std::vector<char> edge_moved(static_cast<std::size_t>(ne), 0);
+  std::vector<int> moved_edges;
+  for (Eigen::Index i = 0; i < ne; ++i)
+    if (is_moved[static_cast<std::size_t>(edges_(i, 0))] ||
+        is_moved[static_cast<std::size_t>(edges_(i, 1))]) {
+      edge_moved[static_cast<std::size_t>(i)] = 1;
+      moved_edges.push_back(static_cast<int>(i));
+    }
+  const bool all_moved = moved_edges.size() == static_cast<std::size_t>(ne);
   Points lo, hi;
   const double extent_sum = cell_boxes(edges_, anchor, lo, hi);
   const double cell = std::max(3.0 * hs_, ne > 0 ? extent_sum / static_cast<double>(ne) : 0.0);
   const SpatialHash grid(lo, hi, cell);
-  // Per edge: (later edge, distance at the anchor), sorted by edge.
-  std::vector<std::vector<std::pair<int, double>>> lists(static_cast<std::size_t>(ne));
+  // Per moved edge i: (other edge e, distance) of its pairs, each unordered
+  // pair once: with another moved edge only from the smaller of the two.
+  std::vector<std::vector<std::pair<int, double>>> lists(moved_edges.size());
   const double r = edge_list_radius();
-  const std::ptrdiff_t nep = static_cast<std::ptrdiff_t>(ne);
-#pragma omp parallel for schedule(dynamic, 64) if (nep > kMinParallel)
-  for (std::ptrdiff_t i = 0; i < nep; ++i) {
-    const int a0 = edges_(i, 0), a1 = edges_(i, 1);
-    std::vector<std::pair<int, double>>& out = lists[static_cast<std::size_t>(i)];
-    // Each unordered pair once, listed under its first edge: e > i only.
+  const std::ptrdiff_t nm = static_cast<std::ptrdiff_t>(moved_edges.size());
+#pragma omp parallel for schedule(dynamic, 64) if (nm > kMinParallel)
+  for (std::ptrdiff_t m = 0; m < nm; ++m) {
+    const int me = moved_edges[static_cast<std::size_t>(m)];
+    std::vector<std::pair<int, double>>& out = lists[static_cast<std::size_t>(m)];
     grid.query(
-        lo.row(i).array() - r, hi.row(i).array() + r,
-        [&](int e) {
-          const int b0 = edges_(e, 0), b1 = edges_(e, 1);
+        lo.row(me).array() - r, hi.row(me).array() + r,
+        [&](int other) {
+          if (other == me || (edge_moved[static_cast<std::size_t>(other)] && other < me)) return;
+          // The pair as the lists hold it, first < second: the same
+          // expressions whichever edge asks.
+          const int i = std::min(me, other), e = std::max(me, other);
+          const int a0 = edges_(i, 0), a1 = edges_(i, 1), b0 = edges_(e, 0), b1 = edges_(e, 1);
           if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return;  // adjacent edges
           if (((lo.row(i) - hi.row(e)).array() > r).any() ||
               ((lo.row(e) - hi.row(i)).array() > r).any())
@@ -306,27 +454,70 @@ void Contact::rebuild_edge_pairs(const Points& anchor) {
           // one sheet, not two surfaces meeting: left to the node-triangle pairs
           // (docs/design.md section 4.7).
           if (std::binary_search(rest_edge_pairs_.begin(), rest_edge_pairs_.end(),
-                                 std::make_pair(static_cast<int>(i), e)))
+                                 std::make_pair(i, e)))
             return;
-          out.emplace_back(e, c.distance);
+          out.emplace_back(other, c.distance);
         },
-        static_cast<int>(i));
-    std::sort(out.begin(), out.end());
+        // A full rebuild lists each pair under its smaller edge: the larger
+        // edges only, skipped before any other work.
+        all_moved ? me : -1);
   }
-  std::size_t total = 0;
-  for (const auto& l : lists) total += l.size();
-  edge_first_.clear();
-  edge_second_.clear();
-  edge_anchor_distance_.clear();
-  edge_first_.reserve(total);
-  edge_second_.reserve(total);
-  edge_anchor_distance_.reserve(total);
-  for (std::size_t i = 0; i < lists.size(); ++i)
-    for (const auto& [e, d] : lists[i]) {
-      edge_first_.push_back(static_cast<int>(i));
-      edge_second_.push_back(e);
-      edge_anchor_distance_.push_back(d);
+  struct Fresh {
+    int first, second;
+    double distance;
+    bool operator<(const Fresh& o) const {
+      return first < o.first || (first == o.first && second < o.second);
     }
+  };
+  std::vector<Fresh> fresh;
+  for (std::size_t m = 0; m < moved_edges.size(); ++m)
+    for (const auto& [other, d] : lists[m])
+      fresh.push_back({std::min(moved_edges[m], other), std::max(moved_edges[m], other), d});
+  std::sort(fresh.begin(), fresh.end());
+
+  const std::size_t np = edge_first_.size();
+  std::vector<int> remap(np, -1);
+  std::vector<int> first, second;
+  std::vector<double> dist;
+  first.reserve(np + fresh.size());
+  second.reserve(np + fresh.size());
+  dist.reserve(np + fresh.size());
+  std::vector<NearPair> near_fresh;
+  near_fresh.reserve(fresh.size());
+  std::size_t f = 0;
+  auto take_fresh = [&] {
+    const Fresh& q = fresh[f++];
+    near_fresh.push_back(
+        {q.distance,
+         static_cast<int>(first.size()),
+         {edges_(q.first, 0), edges_(q.first, 1), edges_(q.second, 0), edges_(q.second, 1)}});
+    first.push_back(q.first);
+    second.push_back(q.second);
+    dist.push_back(q.distance);
+  };
+  for (std::size_t k = 0; k < np; ++k) {
+    if (edge_moved[static_cast<std::size_t>(edge_first_[k])] ||
+        edge_moved[static_cast<std::size_t>(edge_second_[k])])
+      continue;
+    const Fresh kept{edge_first_[k], edge_second_[k], 0.0};
+    while (f < fresh.size() && fresh[f] < kept) take_fresh();
+    remap[k] = static_cast<int>(first.size());
+    first.push_back(edge_first_[k]);
+    second.push_back(edge_second_[k]);
+    dist.push_back(edge_anchor_distance_[k]);
+  }
+  while (f < fresh.size()) take_fresh();
+  edge_first_.swap(first);
+  edge_second_.swap(second);
+  edge_anchor_distance_.swap(dist);
+  merge_near(edge_near_, remap, near_fresh, by_anchor_distance<NearPair>);
+}
+
+std::size_t Contact::near_prefix(const std::vector<NearPair>& near, double distance) {
+  return static_cast<std::size_t>(
+      std::upper_bound(near.begin(), near.end(), distance,
+                       [](double d, const NearPair& p) { return d < p.distance; }) -
+      near.begin());
 }
 
 void Contact::add_forces(const Points& x, Points& f) const {

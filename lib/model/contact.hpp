@@ -35,7 +35,11 @@
 // has moved more than delta either (it is a convex combination of its
 // vertices), so a pair's distance has changed by at most 2 delta = hs - hc:
 // every pair now closer than hc was closer than hs at the anchor and is in
-// the list. Call needs_rebuild(x) before every add_forces(x).
+// the list. Call needs_rebuild(x) before every add_forces(x). The anchor
+// is per node: update(x) re-anchors only the nodes that moved and re-lists
+// their pairs (a folding brain moves a few nodes far and the rest little),
+// leaving the lists those of rebuild() at the anchors (docs/design.md
+// section 4.7, "Partial updates").
 //
 // Cell size: the search runs at the anchor positions, so the grid only has to
 // find pairs within hs there; the rebuild margin plays no part in it. Tallinen
@@ -58,8 +62,8 @@
 // Determinism and restart: lists are sorted by node then triangle; forces are
 // computed per pair (in parallel) and summed in pair order, so add_forces
 // gives the same bytes for any thread count. add_forces depends only on the
-// anchor of the last rebuild, the reference X, the masses and x, so
-// rebuild(stored anchor) after a restart reproduces the run exactly.
+// anchors, the reference X, the masses and x, so rebuild(stored anchors)
+// after a restart reproduces the run exactly.
 #pragma once
 #include <cstddef>
 #include <utility>
@@ -107,7 +111,26 @@ class Contact {
   // Builds the proximity lists at anchor (#V x 3; only surface rows are read,
   // all rows are kept). Throws Error on a non-finite surface position.
   void rebuild(const Points& anchor);
-  // #V x 3 positions of the last rebuild (0 rows before the first).
+  // Re-anchors only the surface nodes of x (#V x 3) that are more than
+  // reanchor_distance() from their anchors, at x, and lists again every pair
+  // one of them belongs to (as the node, a triangle's vertex or an edge's
+  // end); the other pairs keep their anchor distances. The lists are then
+  // exactly those rebuild() gives at the new anchors (every node's own), so
+  // a restart from the stored anchors continues with the same bytes. Call
+  // it where rebuild(x) would be called, after needs_rebuild(x); without an
+  // anchor it is rebuild(x). Throws as rebuild does.
+  void update(const Points& x);
+  // 0.5 rebuild_distance(): after update() every surface node is within
+  // it of its anchor, so the next update is due only when one has moved
+  // another half of the rebuild distance (docs/design.md section 4.7).
+  double reanchor_distance() const { return 0.5 * rebuild_distance(); }
+  // Surface nodes re-anchored by rebuild() and update() so far (a rebuild
+  // counts them all), and the number of calls of each.
+  std::size_t reanchored_nodes() const { return reanchored_; }
+  std::size_t rebuilds() const { return rebuilds_; }
+  std::size_t updates() const { return updates_; }
+  // #V x 3 positions of the last rebuild (0 rows before the first); after
+  // update(), each surface node's own anchor.
   const Points& anchor() const { return anchor_; }
   // ADDS contact and midplane forces at positions x (#V x 3) to f (#V x 3).
   // Deterministic for any thread count. Throws Error if x or f has the wrong
@@ -179,7 +202,11 @@ class Contact {
     bool active;
   };
   EdgeLaw edge_law(const Points& x, int first, int second) const;
-  void rebuild_edge_pairs(const Points& anchor);
+  // Node-triangle pairs of update(): those of the nodes in `moved` (sorted
+  // surface node ids) and of the triangles with a vertex in it, at anchor.
+  void relist_node_pairs(const Points& anchor, const std::vector<char>& is_moved,
+                         const std::vector<int>& moved);
+  void relist_edge_pairs(const Points& anchor, const std::vector<char>& is_moved);
   void add_forces(const Points& x, Points& f, const double* mass, double reference_mass) const;
   void check_rows(const Points& m, const char* what) const;
   // #V: distance of each surface node of x from its anchor position (other
@@ -253,6 +280,7 @@ class Contact {
   std::vector<std::pair<int, int>> rest_edge_pairs_;
   // The pairs sorted by (anchor distance, index), for the prefix of add_forces.
   std::vector<NearPair> pair_near_, edge_near_;
+  std::size_t reanchored_ = 0, rebuilds_ = 0, updates_ = 0;
 };
 
 }  // namespace foldkit

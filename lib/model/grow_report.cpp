@@ -46,6 +46,9 @@ nlohmann::ordered_json grow_report(const GrowSegment& g) {
   j["deformed_bound_ratio_min"] = u.min_bound_ratio;
   j["max_base_step_displacement_over_a"] =
       g.mesh_spacing > 0 ? u.max_base_displacement / g.mesh_spacing : 0.0;
+  j["contact_rebuilds"] = g.contact.rebuilds;
+  j["contact_updates"] = g.contact.updates;
+  j["contact_reanchored_nodes"] = g.contact.reanchored_nodes;
   return j;
 }
 

@@ -17,11 +17,12 @@ struct GrowSegment {
   double dt = 0;                         // time step, model units
   double mesh_spacing = 0;               // a, model units
   Eigen::Index tets = 0, nodes = 0;
-  double wall_s = 0;            // wall time of the time loop, s
-  long inverted_tets = 0;       // in the output state
-  StabilityReport stability;    // its numbers (not its messages) are reported
-  SubstepStats substeps;        // docs/design.md section 4.8
-  double contact_distance = 0;  // hc, model units (0 without contact)
+  double wall_s = 0;                  // wall time of the time loop, s
+  long inverted_tets = 0;             // in the output state
+  StabilityReport stability;          // its numbers (not its messages) are reported
+  SubstepStats substeps;              // docs/design.md section 4.8
+  double contact_distance = 0;        // hc, model units (0 without contact)
+  Simulation::ContactCounts contact;  // proximity-list work of the segment
 };
 
 // Keys in this order: input, output, GA_from, GA_to, step_from, step_to,
@@ -31,7 +32,10 @@ struct GrowSegment {
 // dt_scale_estimate, dt_scale_bound, substepped_steps, substeps,
 // substep_level_max, substep_GA_first and substep_GA_last (GA of the first
 // and last sub-stepped base step, null when none), substep_deformed_level_max,
-// deformed_bound_ratio_min (substep.hpp), max_base_step_displacement_over_a.
+// deformed_bound_ratio_min (substep.hpp), max_base_step_displacement_over_a,
+// contact_rebuilds, contact_updates, contact_reanchored_nodes (the segment's
+// full proximity-list rebuilds, partial updates and re-anchored nodes:
+// Contact::update).
 nlohmann::ordered_json grow_report(const GrowSegment& g);
 
 // 1e9 wall_s / (steps tets), 0 when there is no tet-step (grow's summary line too).

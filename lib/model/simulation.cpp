@@ -121,7 +121,9 @@ long Simulation::compute_forces(double t, double* energy) {
   if (static_cast<double>(inverted) > inv_limit)
     fail("inverted elements (det <= 0)", static_cast<double>(inverted), inv_limit);
   if (contact_) {
-    if (contact_->anchor().rows() == 0 || contact_->needs_rebuild(x_)) contact_->rebuild(x_);
+    // Only the nodes that moved are re-anchored and their pairs re-listed
+    // (the lists stay those of a full rebuild at the anchors).
+    if (contact_->anchor().rows() == 0 || contact_->needs_rebuild(x_)) contact_->update(x_);
     // Node masses at t bound every pair's stiffness (docs/design.md section 4.7).
     const std::vector<double>& vn = body_.nodal_volume0();
     mass_.resize(vn.size());
@@ -135,6 +137,11 @@ std::size_t Simulation::contact_pairs_now() {
   if (!contact_) return 0;
   if (contact_->anchor().rows() == 0) contact_->rebuild(x_);
   return contact_->active_pairs(x_);
+}
+
+Simulation::ContactCounts Simulation::contact_counts() const {
+  if (!contact_) return {};
+  return {contact_->rebuilds(), contact_->updates(), contact_->reanchored_nodes()};
 }
 
 double Simulation::contact_distance() const {

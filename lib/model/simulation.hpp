@@ -103,6 +103,13 @@ class Simulation {
   // the same lists it would build, so the same bytes).
   std::size_t contact_pairs_now();
   double contact_distance() const;
+  // Proximity-list work of the contact so far (zeros without contact):
+  // full rebuilds, partial updates and the surface nodes re-anchored by
+  // either (Contact::update).
+  struct ContactCounts {
+    std::size_t rebuilds = 0, updates = 0, reanchored_nodes = 0;
+  };
+  ContactCounts contact_counts() const;
 
   // One base step (sub-stepped when needed). When log is not null it
   // receives the diagnostics of the state before the step (costs an energy

@@ -14,8 +14,16 @@ pairs() {
   "$BIN/surface-check" "$1.surf.vtu" | jq .self_intersecting_pairs
 }
 "${G[@]}" --to-ga 28 --no-contact -o off.vtu
-"${L[@]}" --to-ga 28 -o on.vtu 2>err.txt
+"${L[@]}" --to-ga 28 -o on.vtu --report on.json 2>err.txt
 grep -q "warning" err.txt && fail "default contact warns: $(cat err.txt)"
+# The report counts the proximity-list work (docs/design.md section 4.7):
+# the first anchor is a full rebuild, and a folding run re-lists pairs.
+jq -e '.contact_rebuilds >= 1 and (.contact_rebuilds + .contact_updates) >= 2 and
+  .contact_reanchored_nodes >= .contact_rebuilds' on.json > /dev/null ||
+  fail "contact counts in the report: $(jq -c '{contact_rebuilds, contact_updates, contact_reanchored_nodes}' on.json)"
+"$BIN/grow" -q --threads 1 s22.vtu --to-ga 22.05 --no-contact -o nc.vtu --report nc.json
+jq -e '.contact_rebuilds == 0 and .contact_updates == 0 and .contact_reanchored_nodes == 0' nc.json > /dev/null ||
+  fail "contact counts without contact: $(jq -c . nc.json)"
 off=$(pairs off.vtu) on=$(pairs on.vtu)
 [ "$off" -gt 0 ] || fail "no interpenetration without contact ($off pairs): the scene does not fold"
 [ "$on" -eq 0 ] || fail "$on intersecting triangle pairs with contact on"

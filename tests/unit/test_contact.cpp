@@ -1034,3 +1034,56 @@ TEST(Contact, SkippedPairsChangeNoForceAgainstAFreshRebuild) {
   anchored.add_forces(apart, h);
   EXPECT_EQ(max_abs(h), 0.0);
 }
+
+// update() re-anchors only the nodes that moved and re-lists their pairs:
+// along a walk in which a few nodes travel far and the rest creep (as in a
+// folding brain), its lists must be those of a full rebuild at its anchors
+// after every update, and its forces those of a contact rebuilt in full at
+// every trigger (the skin argument), to the bit, for 1 and 2 threads.
+TEST(Contact, UpdateListsWhatAFullRebuildAtItsAnchorsLists) {
+  const TwoSheets s = two_sheets(16, 11);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Contact partial = sheet_contact(s), full = sheet_contact(s);
+    Points x = s.x;
+    const Eigen::Index nv = x.rows();
+    const double step = 0.02 * partial.rebuild_distance();
+    std::size_t partial_updates = 0;
+    for (int k = 0; k < 200; ++k) {
+      // Every 16th node fast, the rest creeping, and all of them at once
+      // twice (a full rebuild inside update).
+      const bool all_fast = k == 80 || k == 150;
+      for (Eigen::Index i = 0; i < nv; ++i) {
+        const double speed = all_fast ? 40.0 : (i % 16 == 0 ? 8.0 : 0.05);
+        for (int d = 0; d < 3; ++d) x(i, d) += speed * step * u(rng);
+      }
+      if (partial.needs_rebuild(x)) {
+        const std::size_t before = partial.rebuilds();
+        partial.update(x);
+        if (partial.rebuilds() == before) ++partial_updates;
+        Contact fresh = sheet_contact(s);
+        fresh.rebuild(partial.anchor());
+        ASSERT_EQ(partial.pair_nodes(), fresh.pair_nodes()) << "update " << k;
+        ASSERT_EQ(partial.pair_triangles(), fresh.pair_triangles()) << "update " << k;
+        ASSERT_EQ(partial.rest_gaps(), fresh.rest_gaps()) << "update " << k;
+        ASSERT_EQ(partial.edge_pair_first(), fresh.edge_pair_first()) << "update " << k;
+        ASSERT_EQ(partial.edge_pair_second(), fresh.edge_pair_second()) << "update " << k;
+      }
+      if (full.needs_rebuild(x)) full.rebuild(x);
+      Points F1 = Points::Zero(nv, 3), F2 = F1;
+      partial.add_forces(x, F1);
+      full.add_forces(x, F2);
+      ASSERT_EQ(0, std::memcmp(F1.data(), F2.data(), sizeof(double) * F1.size())) << "step " << k;
+    }
+    // Both paths taken: partial updates that re-anchored a part of the
+    // nodes, and the full rebuild when most of them moved.
+    EXPECT_GT(partial_updates, 5u);
+    EXPECT_GE(partial.rebuilds(), 3u);  // the first anchor and the all-fast steps
+    EXPECT_LT(partial.reanchored_nodes(),
+              (partial.rebuilds() + partial.updates()) * partial.surface_nodes().size() / 2);
+    EXPECT_GT(partial.active_pairs(x), 100u);
+  }
+  omp_set_num_threads(omp_get_num_procs());
+}
