@@ -2,7 +2,9 @@
 # bench_tallinen.sh [OUT_DIR]: grow against a public Tallinen-derived C++
 # code on the same mesh, steps and machine, whole-process wall seconds,
 # 1 and 2 threads, runs interleaved (grow, public, grow, ...), medians of
-# ROUNDS (default 3). The public program is not part of foldkit and is
+# ROUNDS (default 3); then the cost per tet-step of each loop alone, from the
+# difference against a short run of both (GA 22 -> 22.05, the same steps).
+# The public program is not part of foldkit and is
 # never built here: give its binary as FOLDKIT_TALLINEN_BIN. It is called as
 #   MAX_STEPS=N OMP_NUM_THREADS=T $FOLDKIT_TALLINEN_BIN $FOLDKIT_TALLINEN_ARGS
 # from a work folder holding brain.mesh (the default brain, written by
@@ -38,17 +40,30 @@ mkdir -p res
 "$bin/grow" -q --threads 1 --to-ga 23 --log-every 1 --log log.csv -o s23.vtu brain.vtu || exit 1
 steps=$(tail -1 log.csv | cut -d, -f1)
 steps=$((steps + 1))
+# A short run of both codes, the same few steps: its time is the fixed cost
+# (start, reading, setup, writing), so (long - short) / (steps - few) / tets
+# is the cost per tet-step of each code's loop alone.
+"$bin/grow" -q --threads 1 --to-ga 22.05 --log-every 1 --log logs.csv -o s22.vtu brain.vtu || exit 1
+few=$(tail -1 logs.csv | cut -d, -f1)
+few=$((few + 1))
+tets=$(sed -n "$((nn + 2))p" brain.mesh)
 echo "$cpu" > "$out/bench_tallinen.txt"
-echo "mesh: $(sed -n "$((nn + 2))p" brain.mesh) tets, $nn nodes; $steps steps (grow GA 22 -> 23)" | tee -a "$out/bench_tallinen.txt"
+echo "mesh: $tets tets, $nn nodes; $steps steps (grow GA 22 -> 23), short runs $few steps (GA 22 -> 22.05)" | tee -a "$out/bench_tallinen.txt"
 wall() { local t0 t1; t0=$(date +%s.%N); "$@" > /dev/null 2>&1 || echo "FAILED: $*" >&2; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 for t in 1 2; do
-  : > g$t; : > p$t
+  : > g$t; : > p$t; : > gs$t; : > ps$t
   for r in $(seq 1 "$rounds"); do
     wall "$bin/grow" -q -f --threads "$t" --to-ga 23 -o s.vtu brain.vtu >> g$t
     # shellcheck disable=SC2086
     wall env MAX_STEPS="$steps" OMP_NUM_THREADS="$t" "$FOLDKIT_TALLINEN_BIN" $args >> p$t
+    wall "$bin/grow" -q -f --threads "$t" --to-ga 22.05 -o s.vtu brain.vtu >> gs$t
+    # shellcheck disable=SC2086
+    wall env MAX_STEPS="$few" OMP_NUM_THREADS="$t" "$FOLDKIT_TALLINEN_BIN" $args >> ps$t
   done
-  g=$(median < g$t) p=$(median < p$t)
+  g=$(median < g$t) p=$(median < p$t) gs=$(median < gs$t) ps=$(median < ps$t)
   echo "threads $t: grow $g s, public $p s (medians of $rounds; runs grow $(tr '\n' ' ' < g$t)public $(tr '\n' ' ' < p$t)); public / grow = $(echo "scale=2; $p / $g" | bc)"
+  ng=$(echo "scale=1; ($g - $gs) * 10^9 / ($steps - $few) / $tets" | bc)
+  np=$(echo "scale=1; ($p - $ps) * 10^9 / ($steps - $few) / $tets" | bc)
+  echo "threads $t: per tet-step (long - short runs of $few steps: grow $gs s, public $ps s): grow $ng ns, public $np ns; public / grow = $(echo "scale=2; $np / $ng" | bc)"
 done | tee -a "$out/bench_tallinen.txt"
