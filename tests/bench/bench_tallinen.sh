@@ -15,7 +15,7 @@
 # MAX_STEPS patched in by whoever built it (results/bench/README.md).
 # grow runs GA 22 -> 23 on the same mesh; N is grow's step count.
 set -u
-out=${1:-.}
+out=$(cd "${1:-.}" && pwd) || exit 2  # absolute: the runs happen in a temporary folder
 rounds=${ROUNDS:-3}
 cpu="cpu:$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2); vector: $(grep -o -w -E 'avx2|avx512f' /proc/cpuinfo | sort -u | tr '\n' ' ')simd path: ${FOLDKIT_SIMD:-auto}; load: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "$cpu"
