@@ -273,6 +273,30 @@ void merge_near(std::vector<Near>& near, const std::vector<int>& remap, std::vec
   near.swap(out);
 }
 
+// The lists after an update, in pair order: walks the entries k < n that
+// stay (not dropped(k)) and the nfresh new ones (sorted in the same order;
+// fresh_before(f, k): new entry f comes before entry k) together, calling
+// keep(k) or add(f) for each in turn. Returns the new index of every entry
+// that stayed, -1 for a dropped one.
+template <class Dropped, class FreshBefore, class Keep, class Add>
+std::vector<int> merge_in_pair_order(std::size_t n, std::size_t nfresh, Dropped dropped,
+                                     FreshBefore fresh_before, Keep keep, Add add) {
+  std::vector<int> remap(n, -1);
+  std::size_t f = 0;
+  int out = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (dropped(k)) continue;
+    while (f < nfresh && fresh_before(f, k)) {
+      add(f++);
+      ++out;
+    }
+    keep(k);
+    remap[k] = out++;
+  }
+  while (f < nfresh) add(f++);
+  return remap;
+}
+
 }  // namespace
 
 void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& is_moved,
@@ -360,7 +384,6 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
   // Kept pairs (neither the node nor a vertex re-anchored) merged with the
   // new ones in (node, triangle) order.
   const std::size_t np = pair_node_.size();
-  std::vector<int> remap(np, -1);
   std::vector<int> node, tri;
   std::vector<double> dist, gap;
   node.reserve(np + fresh.size());
@@ -369,35 +392,37 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
   gap.reserve(np + fresh.size());
   std::vector<NearPair> near_fresh;
   near_fresh.reserve(fresh.size());
-  std::size_t f = 0;
-  auto take_fresh = [&] {
-    const Fresh& q = fresh[f++];
-    // Rest gap from the reference positions (the stress-free state): a
-    // function of the pair alone, so a rebuild at a stored anchor
-    // reproduces it and no state is needed beyond X.
-    double g = hc_;
-    const auto it =
-        std::lower_bound(rest_pairs_.begin(), rest_pairs_.end(), RestPair{q.node, q.tri, 0.0});
-    if (it != rest_pairs_.end() && it->node == q.node && it->tri == q.tri) g = it->distance;
-    near_fresh.push_back({q.distance,
-                          static_cast<int>(node.size()),
-                          {q.node, faces_(q.tri, 0), faces_(q.tri, 1), faces_(q.tri, 2)}});
-    node.push_back(q.node);
-    tri.push_back(q.tri);
-    dist.push_back(q.distance);
-    gap.push_back(g);
-  };
-  for (std::size_t k = 0; k < np; ++k) {
-    if (moved_node(pair_node_[k]) || tri_moved[static_cast<std::size_t>(pair_tri_[k])]) continue;
-    const Fresh kept{pair_node_[k], pair_tri_[k], 0.0};
-    while (f < fresh.size() && fresh[f] < kept) take_fresh();
-    remap[k] = static_cast<int>(node.size());
-    node.push_back(pair_node_[k]);
-    tri.push_back(pair_tri_[k]);
-    dist.push_back(pair_anchor_distance_[k]);
-    gap.push_back(rest_gap_[k]);
-  }
-  while (f < fresh.size()) take_fresh();
+  const std::vector<int> remap = merge_in_pair_order(
+      np, fresh.size(),
+      [&](std::size_t k) {
+        return moved_node(pair_node_[k]) || tri_moved[static_cast<std::size_t>(pair_tri_[k])];
+      },
+      [&](std::size_t f, std::size_t k) {
+        return fresh[f] < Fresh{pair_node_[k], pair_tri_[k], 0.0};
+      },
+      [&](std::size_t k) {
+        node.push_back(pair_node_[k]);
+        tri.push_back(pair_tri_[k]);
+        dist.push_back(pair_anchor_distance_[k]);
+        gap.push_back(rest_gap_[k]);
+      },
+      [&](std::size_t f) {
+        const Fresh& q = fresh[f];
+        // Rest gap from the reference positions (the stress-free state): a
+        // function of the pair alone, so a rebuild at a stored anchor
+        // reproduces it and no state is needed beyond X.
+        double g = hc_;
+        const auto it =
+            std::lower_bound(rest_pairs_.begin(), rest_pairs_.end(), RestPair{q.node, q.tri, 0.0});
+        if (it != rest_pairs_.end() && it->node == q.node && it->tri == q.tri) g = it->distance;
+        near_fresh.push_back({q.distance,
+                              static_cast<int>(node.size()),
+                              {q.node, faces_(q.tri, 0), faces_(q.tri, 1), faces_(q.tri, 2)}});
+        node.push_back(q.node);
+        tri.push_back(q.tri);
+        dist.push_back(q.distance);
+        gap.push_back(g);
+      });
   pair_node_.swap(node);
   pair_tri_.swap(tri);
   pair_anchor_distance_.swap(dist);
@@ -476,7 +501,6 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
   std::sort(fresh.begin(), fresh.end());
 
   const std::size_t np = edge_first_.size();
-  std::vector<int> remap(np, -1);
   std::vector<int> first, second;
   std::vector<double> dist;
   first.reserve(np + fresh.size());
@@ -484,29 +508,30 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
   dist.reserve(np + fresh.size());
   std::vector<NearPair> near_fresh;
   near_fresh.reserve(fresh.size());
-  std::size_t f = 0;
-  auto take_fresh = [&] {
-    const Fresh& q = fresh[f++];
-    near_fresh.push_back(
-        {q.distance,
-         static_cast<int>(first.size()),
-         {edges_(q.first, 0), edges_(q.first, 1), edges_(q.second, 0), edges_(q.second, 1)}});
-    first.push_back(q.first);
-    second.push_back(q.second);
-    dist.push_back(q.distance);
-  };
-  for (std::size_t k = 0; k < np; ++k) {
-    if (edge_moved[static_cast<std::size_t>(edge_first_[k])] ||
-        edge_moved[static_cast<std::size_t>(edge_second_[k])])
-      continue;
-    const Fresh kept{edge_first_[k], edge_second_[k], 0.0};
-    while (f < fresh.size() && fresh[f] < kept) take_fresh();
-    remap[k] = static_cast<int>(first.size());
-    first.push_back(edge_first_[k]);
-    second.push_back(edge_second_[k]);
-    dist.push_back(edge_anchor_distance_[k]);
-  }
-  while (f < fresh.size()) take_fresh();
+  const std::vector<int> remap = merge_in_pair_order(
+      np, fresh.size(),
+      [&](std::size_t k) {
+        return edge_moved[static_cast<std::size_t>(edge_first_[k])] ||
+               edge_moved[static_cast<std::size_t>(edge_second_[k])];
+      },
+      [&](std::size_t f, std::size_t k) {
+        return fresh[f] < Fresh{edge_first_[k], edge_second_[k], 0.0};
+      },
+      [&](std::size_t k) {
+        first.push_back(edge_first_[k]);
+        second.push_back(edge_second_[k]);
+        dist.push_back(edge_anchor_distance_[k]);
+      },
+      [&](std::size_t f) {
+        const Fresh& q = fresh[f];
+        near_fresh.push_back(
+            {q.distance,
+             static_cast<int>(first.size()),
+             {edges_(q.first, 0), edges_(q.first, 1), edges_(q.second, 0), edges_(q.second, 1)}});
+        first.push_back(q.first);
+        second.push_back(q.second);
+        dist.push_back(q.distance);
+      });
   edge_first_.swap(first);
   edge_second_.swap(second);
   edge_anchor_distance_.swap(dist);
