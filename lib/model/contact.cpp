@@ -60,6 +60,10 @@ bool by_anchor_distance(const Near& l, const Near& r) {
   return l.distance < r.distance || (l.distance == r.distance && l.pair < r.pair);
 }
 
+// Padding, in units of a, of the proximity queries beyond the box tests'
+// radius: far above the rounding of coordinates of size 1, far below a cell.
+constexpr double kQueryPad = 1e-9;
+
 // update() re-anchors every surface node when more than this fraction of
 // them moved: measured on the default brain 34 -> 36 GW (8-58% of the nodes
 // moved per update; a partial update of a fifth of them took about as long
@@ -318,6 +322,11 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
   const double hs = hs_;
   // Pair (node, t) at the anchor: the box test, then the exact distance
   // (the same expressions whichever side of the pair asks).
+  // The grids' queries are padded by kQueryPad a beyond the box tests'
+  // radius, so that their candidates hold every pair the box test passes
+  // whatever the rounding of the query corners and of the cells: the same
+  // pairs whichever side (node or triangle, either edge) asks.
+  const double pad = kQueryPad * a_;
   auto listed = [&](int node, int t, double& distance) {
     if (faces_(t, 0) == node || faces_(t, 1) == node || faces_(t, 2) == node) return false;
     const Eigen::RowVector3d p = anchor.row(node);
@@ -339,7 +348,7 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
       const int node = moved[static_cast<std::size_t>(i)];
       const Eigen::RowVector3d p = anchor.row(node);
       auto& out = by_node[static_cast<std::size_t>(i)];
-      grid.query(p.array() - hs, p.array() + hs, [&](int t) {
+      grid.query(p.array() - (hs + pad), p.array() + (hs + pad), [&](int t) {
         double d;
         if (listed(node, t, d)) out.emplace_back(t, d);
       });
@@ -359,7 +368,7 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
     for (std::ptrdiff_t i = 0; i < nt; ++i) {
       const int t = moved_tris[static_cast<std::size_t>(i)];
       auto& out = by_tri[static_cast<std::size_t>(i)];
-      points.query(lo.row(t).array() - hs, hi.row(t).array() + hs, [&](int k) {
+      points.query(lo.row(t).array() - (hs + pad), hi.row(t).array() + (hs + pad), [&](int k) {
         const int node = still[static_cast<std::size_t>(k)];
         double d;
         if (listed(node, t, d)) out.emplace_back(node, d);
@@ -454,14 +463,14 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
   // Per moved edge i: (other edge e, distance) of its pairs, each unordered
   // pair once: with another moved edge only from the smaller of the two.
   std::vector<std::vector<std::pair<int, double>>> lists(moved_edges.size());
-  const double r = edge_list_radius();
+  const double r = edge_list_radius(), pad = kQueryPad * a_;  // as in relist_node_pairs
   const std::ptrdiff_t nm = static_cast<std::ptrdiff_t>(moved_edges.size());
 #pragma omp parallel for schedule(dynamic, 64) if (nm > kMinParallel)
   for (std::ptrdiff_t m = 0; m < nm; ++m) {
     const int me = moved_edges[static_cast<std::size_t>(m)];
     std::vector<std::pair<int, double>>& out = lists[static_cast<std::size_t>(m)];
     grid.query(
-        lo.row(me).array() - r, hi.row(me).array() + r,
+        lo.row(me).array() - (r + pad), hi.row(me).array() + (r + pad),
         [&](int other) {
           if (other == me || (edge_moved[static_cast<std::size_t>(other)] && other < me)) return;
           // The pair as the lists hold it, first < second: the same

@@ -34,8 +34,8 @@ struct GrowSegment {
 // and last sub-stepped base step, null when none), substep_deformed_level_max,
 // deformed_bound_ratio_min (substep.hpp), max_base_step_displacement_over_a,
 // contact_rebuilds, contact_updates, contact_reanchored_nodes (the segment's
-// full proximity-list rebuilds, partial updates and re-anchored nodes:
-// Contact::update).
+// full proximity-list rebuilds, the first at its start included, partial
+// updates and re-anchored nodes: Contact::update).
 nlohmann::ordered_json grow_report(const GrowSegment& g);
 
 // 1e9 wall_s / (steps tets), 0 when there is no tet-step (grow's summary line too).
