@@ -218,7 +218,8 @@ void usage(App& app) {
   add_output(app, "--report", opt.report,
              "JSON summary of the segment: GA and steps from/to, dt, tets, nodes, wall "
              "seconds, ns per tet-step, inverted tets, thinnest tet and node (over a), "
-             "estimated stable dt-scale and refusal bound, sub-stepping counts (written after the "
+             "estimated stable dt-scale and refusal bound, sub-stepping counts, contact-list "
+             "rebuilds and partial updates (written after the "
              "state)");
   app.add_option("--max-substep-level", opt.max_substep_level,
                  "deepest sub-step level k (dt / 2^k) a fast base step may be split to; 0 "
