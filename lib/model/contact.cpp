@@ -320,13 +320,13 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
   const double extent_sum = cell_boxes(faces_, anchor, lo, hi);
   const double cell = std::max(3.0 * hs_, nf > 0 ? extent_sum / static_cast<double>(nf) : 0.0);
   const double hs = hs_;
-  // Pair (node, t) at the anchor: the box test, then the exact distance
-  // (the same expressions whichever side of the pair asks).
   // The grids' queries are padded by kQueryPad a beyond the box tests'
   // radius, so that their candidates hold every pair the box test passes
   // whatever the rounding of the query corners and of the cells: the same
   // pairs whichever side (node or triangle, either edge) asks.
   const double pad = kQueryPad * a_;
+  // Pair (node, t) at the anchor: the box test, then the exact distance
+  // (the same expressions whichever side of the pair asks).
   auto listed = [&](int node, int t, double& distance) {
     if (faces_(t, 0) == node || faces_(t, 1) == node || faces_(t, 2) == node) return false;
     const Eigen::RowVector3d p = anchor.row(node);

@@ -1040,6 +1040,45 @@ TEST(Contact, SkippedPairsChangeNoForceAgainstAFreshRebuild) {
 // folding brain), its lists must be those of a full rebuild at its anchors
 // after every update, and its forces those of a contact rebuilt in full at
 // every trigger (the skin argument), to the bit, for 1 and 2 threads.
+namespace {
+// The lists c must hold at its anchors, by brute force over every
+// node-triangle and edge-edge pair (independent of the grids and of the
+// relisting code that rebuild() and update() share): node-triangle pairs
+// closer than hs, edge pairs closer than the list radius that share no
+// vertex and are not closer than the edge gap in the reference X.
+void expect_brute_force_lists(const Contact& c, const Tris& f, const Points& X, int at) {
+  const Points& y = c.anchor();
+  std::set<std::pair<int, int>> want, got;
+  for (int n : c.surface_nodes())
+    for (int t = 0; t < f.rows(); ++t) {
+      if (f(t, 0) == n || f(t, 1) == n || f(t, 2) == n) continue;
+      if (point_triangle_distance(row3(y, n), row3(y, f(t, 0)), row3(y, f(t, 1)), row3(y, f(t, 2)))
+              .distance < c.hs())
+        want.emplace(n, t);
+    }
+  for (std::size_t q = 0; q < c.pairs(); ++q) got.emplace(c.pair_nodes()[q], c.pair_triangles()[q]);
+  EXPECT_EQ(got, want) << "node-triangle pairs at update " << at;
+  const Edges& E = c.surface_edges();
+  auto dist = [&](const Points& p, int i, int e) {
+    return segment_segment_distance(row3(p, E(i, 0)), row3(p, E(i, 1)), row3(p, E(e, 0)),
+                                    row3(p, E(e, 1)))
+        .distance;
+  };
+  want.clear();
+  got.clear();
+  for (int i = 0; i < E.rows(); ++i)
+    for (int e = i + 1; e < E.rows(); ++e) {
+      if (E(i, 0) == E(e, 0) || E(i, 0) == E(e, 1) || E(i, 1) == E(e, 0) || E(i, 1) == E(e, 1))
+        continue;
+      if (dist(y, i, e) < c.edge_list_radius() && !(dist(X, i, e) < c.edge_gap()))
+        want.emplace(i, e);
+    }
+  for (std::size_t q = 0; q < c.edge_pairs(); ++q)
+    got.emplace(c.edge_pair_first()[q], c.edge_pair_second()[q]);
+  EXPECT_EQ(got, want) << "edge pairs at update " << at;
+}
+}  // namespace
+
 TEST(Contact, UpdateListsWhatAFullRebuildAtItsAnchorsLists) {
   const TwoSheets s = two_sheets(16, 11);
   std::mt19937 rng(5);
@@ -1070,6 +1109,8 @@ TEST(Contact, UpdateListsWhatAFullRebuildAtItsAnchorsLists) {
         ASSERT_EQ(partial.rest_gaps(), fresh.rest_gaps()) << "update " << k;
         ASSERT_EQ(partial.edge_pair_first(), fresh.edge_pair_first()) << "update " << k;
         ASSERT_EQ(partial.edge_pair_second(), fresh.edge_pair_second()) << "update " << k;
+        if (threads == 1 && partial_updates % 4 == 1)
+          expect_brute_force_lists(partial, s.faces, s.x, k);
       }
       if (full.needs_rebuild(x)) full.rebuild(x);
       Points F1 = Points::Zero(nv, 3), F2 = F1;
