@@ -53,7 +53,7 @@ ElasticBody::ElasticBody(const Points& X, const Tets& tets, const Points& normal
   vn0_.resize(nv_);
   pn_.resize(nv_);
   x4_.resize(4 * nv_);
-  slots_.resize(kForceSlot * ntp_);
+  slots_.resize(kForceSlot * ntp_ + kForceSlotPad);
 }
 
 namespace {

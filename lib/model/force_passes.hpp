@@ -25,6 +25,9 @@ constexpr int kForceRefRows = 10;  // rows of kForceBlock doubles per block
 // formed by the gather (docs/design.md section 8.1: 72 bytes per tet
 // written and read back instead of 96).
 constexpr int kForceSlot = 9;
+// Doubles beyond the last slot: the vector gather loads 4 doubles from a
+// slot's third column, one past the slot (lanes it discards).
+constexpr int kForceSlotPad = 1;
 // The passes' loops (0 pads the positions, ..., 6 gathers the forces) and
 // their claims (core/work_claims.hpp): node loops in chunks of 256 nodes,
 // tet loops in chunks of 32 blocks (256 tets; the volumetric pass, which
@@ -52,7 +55,7 @@ struct ForcePass {
   // outputs: vv #Tp x 2 (current volume, grown reference volume), gm, q,
   // energy #Tp; jn, vn0, pn #V
   double *vv, *gm, *q, *energy, *jn, *vn0, *pn;
-  double* out;  // #Tp x kForceSlot: D(r, c) at [kForceSlot e + 3 c + r]
+  double* out;  // #Tp x kForceSlot (+ kForceSlotPad): D(r, c) at [kForceSlot e + 3 c + r]
   double* f;    // #V x 3 forces, row-major
   // kForceLoops claims, reset for the team by prepare_force_claims()
   WorkClaims* claims;

@@ -2,5 +2,4 @@
 // file's instruction set).
 #define FOLDKIT_FP_ENTRY force_passes_avx512
 #define FOLDKIT_FP_SUB 8
-#define FOLDKIT_FP_VECTOR 1
 #include "model/force_passes_body.hpp"

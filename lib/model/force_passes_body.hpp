@@ -2,10 +2,10 @@
 // force_passes_{scalar,avx2,avx512}.cpp (force_passes.hpp says why); not a
 // header to include anywhere else. The including file defines
 //   FOLDKIT_FP_ENTRY   the name of the entry function
-//   FOLDKIT_FP_SUB     tets per inner (vectorised) loop: 8 fills an AVX-512
-//                      register, 4 an AVX2 one; with 8 on AVX2 every value
-//                      takes two of the 16 registers and the kernel spills
-//   FOLDKIT_FP_VECTOR  1: the inner loops are `omp simd`; 0: plain loops
+//   FOLDKIT_FP_SUB     tets per vector (the lanes of vd): 8 fills an AVX-512
+//                      register, 4 an AVX2 one (with 8 on AVX2 every value
+//                      takes two of the 16 registers and the kernel
+//                      spills), 1 the baseline build's plain doubles
 // Everything here has internal linkage, so the vector builds' code is never
 // shared with another translation unit; it includes no Eigen.
 #include <omp.h>
@@ -16,14 +16,6 @@
 
 #include "core/work_claims.hpp"
 #include "model/force_passes.hpp"
-
-#if FOLDKIT_FP_VECTOR
-#define FOLDKIT_FP_SIMD_SUM _Pragma("omp simd reduction(+ : inv)")
-#define FOLDKIT_FP_SIMD_OR _Pragma("omp simd reduction(| : irregular)")
-#else
-#define FOLDKIT_FP_SIMD_SUM
-#define FOLDKIT_FP_SIMD_OR
-#endif
 
 namespace foldkit {
 
@@ -42,24 +34,32 @@ struct Claimed {
   Claimed(const ForcePass& c, int k) : w(c.claims[k]), me(omp_get_thread_num()) {}
   bool next() { return w.next(me, lo, hi); }
 };
-// g = 1 + alpha(t) gm (tangential_growth of growth_model.hpp, here with
-// internal linkage).
-inline double growth_g(double amplitude, double gm) {
-  return 1.0 + amplitude * gm;
+// Lanes of kSub doubles as GCC/Clang vector extensions: the same operators
+// as on double, element-wise, compiled to one register of the target
+// (kSub = 4: ymm, 8: zmm; the scalar build uses kSub = 1, a plain double).
+typedef double vd __attribute__((vector_size(8 * kSub)));
+typedef std::int64_t vi __attribute__((vector_size(8 * kSub)));
+
+inline vd vload(const double* p) {
+  vd v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline vd vsplat(double a) {
+  return vd{} + a;
 }
 
-// exp(z) for z in [-746, 40] to a few ulp, branch-free so that it
-// vectorises across tets: z = k ln2 + r, |r| <= ln2 / 2, exp(r) by its
-// degree-13 Taylor polynomial (truncation below 1e-17), times 2^k built in
-// the exponent bits.
-inline double exp_small(double z) {
+// exp(z) for z in [-746, 40] to a few ulp on kSub lanes, branch-free:
+// z = k ln2 + r, |r| <= ln2 / 2, exp(r) by its degree-13 Taylor polynomial
+// (truncation below 1e-17), times 2^k built in the exponent bits.
+inline vd exp_small(vd z) {
   constexpr double log2e = 1.4426950408889634, ln2_hi = 6.93147180369123816490e-01,
                    ln2_lo = 1.90821492927058770002e-10, shifter = 6755399441055744.0;  // 1.5 2^52
-  z = z < -700.0 ? -700.0 : z;
-  const double kd = z * log2e + shifter;
-  const double k = kd - shifter;
-  const double r = (z - k * ln2_hi) - k * ln2_lo;
-  double p = 1.0 / 6227020800.0;
+  z = z < -700.0 ? vsplat(-700.0) : z;
+  const vd kd = z * log2e + shifter;
+  const vd k = kd - shifter;
+  const vd r = (z - k * ln2_hi) - k * ln2_lo;
+  vd p = vsplat(1.0 / 6227020800.0);
   p = p * r + 1.0 / 479001600.0;
   p = p * r + 1.0 / 39916800.0;
   p = p * r + 1.0 / 3628800.0;
@@ -74,27 +74,60 @@ inline double exp_small(double z) {
   p = p * r + 1.0;
   p = p * r + 1.0;
   // The low bits of kd hold k (two's complement); 2^k = (k + 1023) << 52.
-  const std::uint64_t kb = std::bit_cast<std::uint64_t>(kd);
-  const double two_k = std::bit_cast<double>((kb + 1023) << 52);
+  const vi kb = std::bit_cast<vi>(kd);
+  const vd two_k = std::bit_cast<vd>((kb + 1023) << 52);
   return p * two_k;
 }
 
-// gm of growth_model.hpp with exp_small (same cut-off beyond z = 40).
-inline double grey_matter_fast(double ybar, double H_inv, double gr) {
-  const double z = 10.0 * (ybar * H_inv - 1.0);
-  const double gm = gr / (1.0 + exp_small(z > 40.0 ? 40.0 : z));
-  return z > 40.0 ? 0.0 : gm;
+// gm of growth_model.hpp with exp_small (same cut-off beyond z = 40), on
+// kSub lanes.
+inline vd grey_matter_fast(vd ybar, double H_inv, vd gr) {
+  const vd z = 10.0 * (ybar * H_inv - 1.0);
+  const vd gm = gr / (1.0 + exp_small(z > 40.0 ? vsplat(40.0) : z));
+  return z > 40.0 ? vsplat(0.0) : gm;
 }
 
-// inverse_cbrt (tet_mechanics.hpp) with the first guess's i / 3 done in
-// double arithmetic, which vectorises; the guess is as good.
-inline double inverse_cbrt_v(double J) {
-  const std::int64_t i = std::bit_cast<std::int64_t>(J);
-  const std::int64_t i3 = static_cast<std::int64_t>(static_cast<double>(i) * (1.0 / 3.0));
-  double y = std::bit_cast<double>(static_cast<std::int64_t>(0x553ef0ff289dd796LL) - i3);
-  constexpr double third = 1.0 / 3.0;
-  for (int k = 0; k < 4; ++k) y = y * (4.0 - J * y * y * y) * third;
-  return y;
+// x[k][r][j] = coordinate r of corner k of tet j (kSub tets from nd, 4
+// node indices each) from the padded positions x4 (#V x 4): one 4-lane load
+// per corner, transposed in registers (4 x 4 blocks; the scalar build loads
+// the three coordinates).
+inline void gather_corners(const double* x4, const int* nd, vd (&x)[4][3]) {
+#if FOLDKIT_FP_SUB == 1
+  for (int k = 0; k < 4; ++k)
+    for (int r = 0; r < 3; ++r) x[k][r][0] = x4[4 * nd[k] + r];
+#else
+  typedef double v4 __attribute__((vector_size(32)));
+  auto load4 = [](const double* p) {
+    v4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  };
+  for (int k = 0; k < 4; ++k) {
+    v4 X[kSub / 4], Y[kSub / 4], Z[kSub / 4];
+    for (int q = 0; q < kSub / 4; ++q) {
+      const int* n = nd + 16 * q + k;
+      const v4 R0 = load4(x4 + 4 * n[0]), R1 = load4(x4 + 4 * n[4]);
+      const v4 R2 = load4(x4 + 4 * n[8]), R3 = load4(x4 + 4 * n[12]);
+      const v4 t0 = __builtin_shufflevector(R0, R1, 0, 4, 2, 6);  // x0 x1 z0 z1
+      const v4 t1 = __builtin_shufflevector(R0, R1, 1, 5, 3, 7);  // y0 y1 . .
+      const v4 t2 = __builtin_shufflevector(R2, R3, 0, 4, 2, 6);  // x2 x3 z2 z3
+      const v4 t3 = __builtin_shufflevector(R2, R3, 1, 5, 3, 7);  // y2 y3 . .
+      X[q] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+      Y[q] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+      Z[q] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+    }
+#if FOLDKIT_FP_SUB == 4
+    x[k][0] = X[0];
+    x[k][1] = Y[0];
+    x[k][2] = Z[0];
+#else
+    static_assert(kSub == 8);
+    x[k][0] = __builtin_shufflevector(X[0], X[1], 0, 1, 2, 3, 4, 5, 6, 7);
+    x[k][1] = __builtin_shufflevector(Y[0], Y[1], 0, 1, 2, 3, 4, 5, 6, 7);
+    x[k][2] = __builtin_shufflevector(Z[0], Z[1], 0, 1, 2, 3, 4, 5, 6, 7);
+#endif
+  }
+#endif
 }
 
 // Pass 0 (nodes): positions padded to 4 doubles (x, y, z, 0), so that the
@@ -113,12 +146,15 @@ inline void padded_positions(const ForcePass& c) {
 
 // Pass 1 (tets): current and grown reference volumes, gm; adds the
 // inverted tets to `inverted` (shared by the team). Called inside the
-// parallel region. Each thread sums its own count and adds it atomically:
-// a reduction clause on the reference parameter of this orphaned loop is
-// refused by clang ("reduction variable must be shared"), which the
-// ThreadSanitizer build uses; an integer sum is the same in any order.
+// parallel region. The corners come in as the corner-force pass gathers
+// them (gather_corners: 4-lane loads and a transpose; the compiler's own
+// vectorisation of this loop built each lane by scalar inserts, 20% of the
+// passes' time on AVX2). Each thread sums its own count and adds it
+// atomically: a reduction clause on the reference parameter of this
+// orphaned loop is refused by clang ("reduction variable must be shared"),
+// which the ThreadSanitizer build uses; an integer sum is the same in any
+// order.
 inline void tet_volumes(const ForcePass& c, long& inverted) {
-  const double* xp = c.x4;
   const int* tp = c.nodes;
   const double *vref = c.vref, *ybar = c.ybar, *gr = c.gr;
   double *vv = c.vv, *gmv = c.gm;
@@ -127,33 +163,27 @@ inline void tet_volumes(const ForcePass& c, long& inverted) {
   const bool iso = c.iso;
   long mine = 0;
   for (Claimed r(c, 1); r.next();)
-    for (int b = r.lo; b < r.hi; ++b) {
-      const int e0 = b * kBlock;
-      long inv = 0;
-      for (int h = 0; h < kBlock; h += kSub) {
-        FOLDKIT_FP_SIMD_SUM
-        for (int l = h; l < h + kSub; ++l) {
-          const int e = e0 + l;
-          const int* nd = tp + 4 * e;
-          const double* p0 = xp + 4 * nd[0];
-          const double* p1 = xp + 4 * nd[1];
-          const double* p2 = xp + 4 * nd[2];
-          const double* p3 = xp + 4 * nd[3];
-          const double a00 = p1[0] - p0[0], a01 = p1[1] - p0[1], a02 = p1[2] - p0[2];
-          const double a10 = p2[0] - p0[0], a11 = p2[1] - p0[1], a12 = p2[2] - p0[2];
-          const double a20 = p3[0] - p0[0], a21 = p3[1] - p0[1], a22 = p3[2] - p0[2];
-          const double det = a00 * (a11 * a22 - a12 * a21) + a01 * (a12 * a20 - a10 * a22) +
-                             a02 * (a10 * a21 - a11 * a20);
-          vv[2 * e] = det * (1.0 / 6.0);
-          const double gm = grey_matter_fast(ybar[e], H_inv, gr[e]);
-          const double g = growth_g(amp, gm);
-          vv[2 * e + 1] = (iso ? g * g * g : g * g) * vref[e];
-          gmv[e] = gm;
-          inv += (!(det > 0.0) && e < nt) ? 1 : 0;
+    for (int b = r.lo; b < r.hi; ++b)
+      for (int e = b * kBlock; e < (b + 1) * kBlock; e += kSub) {
+        vd x[4][3];
+        gather_corners(c.x4, tp + 4 * e, x);
+        // a_kr = coordinate r of edge k (corner k + 1 minus corner 0).
+        const vd a00 = x[1][0] - x[0][0], a01 = x[1][1] - x[0][1], a02 = x[1][2] - x[0][2];
+        const vd a10 = x[2][0] - x[0][0], a11 = x[2][1] - x[0][1], a12 = x[2][2] - x[0][2];
+        const vd a20 = x[3][0] - x[0][0], a21 = x[3][1] - x[0][1], a22 = x[3][2] - x[0][2];
+        const vd det = a00 * (a11 * a22 - a12 * a21) + a01 * (a12 * a20 - a10 * a22) +
+                       a02 * (a10 * a21 - a11 * a20);
+        const vd gm = grey_matter_fast(vload(ybar + e), H_inv, vload(gr + e));
+        const vd g = 1.0 + amp * gm;  // tangential_growth (growth_model.hpp)
+        const vd v0 = (iso ? g * g * g : g * g) * vload(vref + e);
+        const vd v = det * (1.0 / 6.0);
+        for (int j = 0; j < kSub; ++j) {
+          vv[2 * (e + j)] = v[j];
+          vv[2 * (e + j) + 1] = v0[j];
+          mine += (!(det[j] > 0.0) && e + j < nt) ? 1 : 0;
         }
+        std::memcpy(gmv + e, &gm, sizeof gm);
       }
-      mine += inv;
-    }
 #pragma omp atomic
   inverted += mine;
 }
@@ -206,65 +236,8 @@ inline void nodal_pressures(const ForcePass& c) {
     }
 }
 
-// Lanes of kSub doubles as GCC/Clang vector extensions: the same operators
-// as on double, element-wise, compiled to one register of the target
-// (kSub = 4: ymm, 8: zmm; the scalar build uses kSub = 1, a plain double).
-typedef double vd __attribute__((vector_size(8 * kSub)));
-typedef std::int64_t vi __attribute__((vector_size(8 * kSub)));
-
-inline vd vload(const double* p) {
-  vd v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline vd vsplat(double a) {
-  return vd{} + a;
-}
-
-// x[k][r][j] = coordinate r of corner k of tet j (kSub tets from nd, 4
-// node indices each) from the padded positions x4 (#V x 4): one 4-lane load
-// per corner, transposed in registers (4 x 4 blocks; the scalar build loads
-// the three coordinates).
-inline void gather_corners(const double* x4, const int* nd, vd (&x)[4][3]) {
-#if FOLDKIT_FP_SUB == 1
-  for (int k = 0; k < 4; ++k)
-    for (int r = 0; r < 3; ++r) x[k][r][0] = x4[4 * nd[k] + r];
-#else
-  typedef double v4 __attribute__((vector_size(32)));
-  auto load4 = [](const double* p) {
-    v4 v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  };
-  for (int k = 0; k < 4; ++k) {
-    v4 X[kSub / 4], Y[kSub / 4], Z[kSub / 4];
-    for (int q = 0; q < kSub / 4; ++q) {
-      const int* n = nd + 16 * q + k;
-      const v4 R0 = load4(x4 + 4 * n[0]), R1 = load4(x4 + 4 * n[4]);
-      const v4 R2 = load4(x4 + 4 * n[8]), R3 = load4(x4 + 4 * n[12]);
-      const v4 t0 = __builtin_shufflevector(R0, R1, 0, 4, 2, 6);  // x0 x1 z0 z1
-      const v4 t1 = __builtin_shufflevector(R0, R1, 1, 5, 3, 7);  // y0 y1 . .
-      const v4 t2 = __builtin_shufflevector(R2, R3, 0, 4, 2, 6);  // x2 x3 z2 z3
-      const v4 t3 = __builtin_shufflevector(R2, R3, 1, 5, 3, 7);  // y2 y3 . .
-      X[q] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
-      Y[q] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
-      Z[q] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
-    }
-#if FOLDKIT_FP_SUB == 4
-    x[k][0] = X[0];
-    x[k][1] = Y[0];
-    x[k][2] = Z[0];
-#else
-    static_assert(kSub == 8);
-    x[k][0] = __builtin_shufflevector(X[0], X[1], 0, 1, 2, 3, 4, 5, 6, 7);
-    x[k][1] = __builtin_shufflevector(Y[0], Y[1], 0, 1, 2, 3, 4, 5, 6, 7);
-    x[k][2] = __builtin_shufflevector(Z[0], Z[1], 0, 1, 2, 3, 4, 5, 6, 7);
-#endif
-  }
-#endif
-}
-
-// inverse_cbrt_v on kSub lanes (the same operations).
+// inverse_cbrt (tet_mechanics.hpp) on kSub lanes, with the first guess's
+// i / 3 done in double arithmetic, which vectorises; the guess is as good.
 inline vd inverse_cbrt_vec(vd J) {
   const vi i = std::bit_cast<vi>(J);
   const vi i3 = __builtin_convertvector(__builtin_convertvector(i, vd) * (1.0 / 3.0), vi);
@@ -404,13 +377,18 @@ inline void corner_forces(const ForcePass& c) {
 
 // Pass 6 (nodes): each node gathers its corner forces in incidence order:
 // -D(:, c - 1) of the tet for corner c > 0, the row sums of D (summed in
-// the order D(:, 0) + D(:, 1) + D(:, 2)) for corner 0.
+// the order D(:, 0) + D(:, 1) + D(:, 2)) for corner 0. The vector builds
+// hold (fx, fy, fz, -) in one 4-lane register and form both candidates
+// for every incidence, keeping one by a blend: the corner is a coin toss
+// per incidence, so a branch on it mispredicts a quarter of the time.
+// Each lane sees the same additions in the same order as the scalar code.
 inline void gather_forces(const ForcePass& c) {
   const int *off = c.off, *sl = c.sl;
   const double* out = c.out;
   double* fp = c.f;
   for (Claimed r(c, 6); r.next();)
     for (int i = r.lo; i < r.hi; ++i) {
+#if FOLDKIT_FP_SUB == 1
       double fx = 0.0, fy = 0.0, fz = 0.0;
       for (int k = off[i]; k < off[i + 1]; ++k) {
         const int s = sl[k], corner = s & 3;
@@ -429,6 +407,27 @@ inline void gather_forces(const ForcePass& c) {
       fp[3 * i] = fx;
       fp[3 * i + 1] = fy;
       fp[3 * i + 2] = fz;
+#else
+      typedef double v4 __attribute__((vector_size(32)));
+      typedef std::int64_t m4 __attribute__((vector_size(32)));
+      auto load4 = [](const double* p) {
+        v4 v;
+        std::memcpy(&v, p, sizeof v);
+        return v;
+      };
+      v4 f = {0.0, 0.0, 0.0, 0.0};
+      for (int k = off[i]; k < off[i + 1]; ++k) {
+        const int s = sl[k], corner = s & 3;
+        const double* d = out + kForceSlot * (s >> 2);
+        const v4 sum = (load4(d) + load4(d + 3)) + load4(d + 6);
+        const v4 col = load4(d + 3 * (corner > 0 ? corner - 1 : 0));
+        const m4 first = m4{} + (corner == 0 ? std::int64_t{-1} : std::int64_t{0});
+        f = first ? f + sum : f - col;
+      }
+      fp[3 * i] = f[0];
+      fp[3 * i + 1] = f[1];
+      fp[3 * i + 2] = f[2];
+#endif
     }
 }
 

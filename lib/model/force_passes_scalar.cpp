@@ -2,5 +2,4 @@
 // file's instruction set).
 #define FOLDKIT_FP_ENTRY force_passes_scalar
 #define FOLDKIT_FP_SUB 1
-#define FOLDKIT_FP_VECTOR 0
 #include "model/force_passes_body.hpp"
