@@ -75,6 +75,7 @@ SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell) {
       cell_start_[k + 1] += cell_start_[k];
     std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
     each_entry([&](std::int64_t key, int b) { box_[fill[static_cast<std::size_t>(key)]++] = b; });
+    mark_first_cells();
     return;
   }
   if (ncells <= (std::int64_t{1} << 32)) {
@@ -95,6 +96,28 @@ SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell) {
     for (std::size_t e = 0; e < entry.size(); ++e) push(entry[e].first, entry[e].second, e);
   }
   start_.push_back(total);
+  mark_first_cells();
+}
+
+void SpatialHash::mark_first_cells() {
+  first_.assign(box_.size(), 0);
+  auto mark = [&](std::int64_t key, std::size_t e0, std::size_t e1) {
+    const std::int64_t c[3] = {key % n_[0], (key / n_[0]) % n_[1], key / (n_[0] * n_[1])};
+    for (std::size_t e = e0; e < e1; ++e) {
+      const std::int32_t* l = &lo_[3 * static_cast<std::size_t>(box_[e])];
+      first_[e] = static_cast<std::uint8_t>((c[0] == l[0] ? 1 : 0) | (c[1] == l[1] ? 2 : 0) |
+                                            (c[2] == l[2] ? 4 : 0));
+    }
+  };
+  if (!cell_start_.empty()) {
+    for (std::size_t k = 0; k + 1 < cell_start_.size(); ++k)
+      if (cell_start_[k] < cell_start_[k + 1])
+        mark(static_cast<std::int64_t>(k), cell_start_[k], cell_start_[k + 1]);
+  } else {
+    for (std::size_t k = 0; k < keys_.size(); ++k) mark(keys_[k], start_[k], start_[k + 1]);
+  }
+  lo_.clear();
+  lo_.shrink_to_fit();
 }
 
 }  // namespace foldkit

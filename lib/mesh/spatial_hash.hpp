@@ -56,7 +56,13 @@ class SpatialHash {
   std::vector<std::int64_t> keys_;  // sparse: distinct occupied cell keys, ascending
   std::vector<std::size_t> start_;  // entries of keys_[k] are box_[start_[k] .. start_[k+1])
   std::vector<int> box_;            // box index per entry
-  std::vector<std::int32_t> lo_;    // #B x 3 lower cell coordinates (for exactly-once)
+  // Per entry, bit k: the entry's cell is the first of its box along axis
+  // k. A query reports a box in the lowest cell both ranges share: there,
+  // along each axis, the cell is the query's first or the box's first, so
+  // the test reads one byte in entry order (not the box's corner cells).
+  std::vector<std::uint8_t> first_;
+  std::vector<std::int32_t> lo_;  // #B x 3 lower cell coordinates (construction only)
+  void mark_first_cells();
 };
 
 template <class Visit>
@@ -71,15 +77,16 @@ void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d&
     lo[k] = std::max(lo[k], 0);
     hi[k] = std::min<int>(hi[k], static_cast<int>(n_[k] - 1));
   }
-  // Report a box only in the lowest cell shared by both ranges.
+  // Report a box only in the lowest cell shared by both ranges: along each
+  // axis where this cell is not the query's first, it must be the box's.
   auto visit_cell = [&](int ix, int iy, int iz, std::size_t e0, std::size_t e1) {
+    const unsigned need =
+        (ix != lo[0] ? 1u : 0u) | (iy != lo[1] ? 2u : 0u) | (iz != lo[2] ? 4u : 0u);
     for (std::size_t e = e0; e < e1; ++e) {
+      if ((first_[e] & need) != need) continue;
       const int b = box_[e];
       if (b <= after) continue;
-      const std::int32_t* bl = &lo_[3 * static_cast<std::size_t>(b)];
-      if (ix == std::max<int>(lo[0], bl[0]) && iy == std::max<int>(lo[1], bl[1]) &&
-          iz == std::max<int>(lo[2], bl[2]))
-        visit(b);
+      visit(b);
     }
   };
   for (int iz = lo[2]; iz <= hi[2]; ++iz)

@@ -329,10 +329,12 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
   // (the same expressions whichever side of the pair asks).
   auto listed = [&](int node, int t, double& distance) {
     if (faces_(t, 0) == node || faces_(t, 1) == node || faces_(t, 2) == node) return false;
-    const Eigen::RowVector3d p = anchor.row(node);
-    // Cheap box test before the exact distance.
-    if (((p - hi.row(t)).array() > hs).any() || ((lo.row(t) - p).array() > hs).any()) return false;
-    distance = point_triangle_distance(p.transpose(), row3(anchor, faces_(t, 0)),
+    // Cheap box test before the exact distance (on the rows' raw doubles:
+    // Eigen's row expressions cost a tenth of a rebuild here).
+    const double *p = anchor.data() + 3 * node, *tl = lo.data() + 3 * t, *th = hi.data() + 3 * t;
+    for (int k = 0; k < 3; ++k)
+      if (p[k] - th[k] > hs || tl[k] - p[k] > hs) return false;
+    distance = point_triangle_distance(row3(anchor, node), row3(anchor, faces_(t, 0)),
                                        row3(anchor, faces_(t, 1)), row3(anchor, faces_(t, 2)))
                    .distance;
     return distance < hs;
@@ -478,9 +480,10 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
           const int i = std::min(me, other), e = std::max(me, other);
           const int a0 = edges_(i, 0), a1 = edges_(i, 1), b0 = edges_(e, 0), b1 = edges_(e, 1);
           if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return;  // adjacent edges
-          if (((lo.row(i) - hi.row(e)).array() > r).any() ||
-              ((lo.row(e) - hi.row(i)).array() > r).any())
-            return;
+          const double *li = lo.data() + 3 * i, *hi_i = hi.data() + 3 * i;
+          const double *le = lo.data() + 3 * e, *he = hi.data() + 3 * e;
+          for (int k = 0; k < 3; ++k)
+            if (li[k] - he[k] > r || le[k] - hi_i[k] > r) return;
           const SegmentClosest c = segment_segment_distance(row3(anchor, a0), row3(anchor, a1),
                                                             row3(anchor, b0), row3(anchor, b1));
           if (!(c.distance < r)) return;
