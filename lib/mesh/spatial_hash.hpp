@@ -82,11 +82,18 @@ void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d&
   auto visit_cell = [&](int ix, int iy, int iz, std::size_t e0, std::size_t e1) {
     const unsigned need =
         (ix != lo[0] ? 1u : 0u) | (iy != lo[1] ? 2u : 0u) | (iz != lo[2] ? 4u : 0u);
-    for (std::size_t e = e0; e < e1; ++e) {
-      if ((first_[e] & need) != need) continue;
-      const int b = box_[e];
-      if (b <= after) continue;
-      visit(b);
+    // The two tests are coin tosses per entry: select without branches
+    // into a buffer, then visit in entry order.
+    int chosen[64];
+    for (std::size_t c0 = e0; c0 < e1; c0 += 64) {
+      const std::size_t c1 = std::min(e1, c0 + 64);
+      int n = 0;
+      for (std::size_t e = c0; e < c1; ++e) {
+        const int b = box_[e];
+        chosen[n] = b;
+        n += static_cast<int>(((first_[e] & need) == need) & (b > after));
+      }
+      for (int k = 0; k < n; ++k) visit(chosen[k]);
     }
   };
   for (int iz = lo[2]; iz <= hi[2]; ++iz)

@@ -40,6 +40,27 @@ double cell_boxes(const Cells& cells, const Points& p, Points& lo, Points& hi) {
   return extent_sum;
 }
 
+// The box and the vertices of every cell (triangle or edge) packed in one
+// 64-byte record: the candidate tests of a rebuild read one cache line per
+// candidate instead of three (lo, hi and the cell's vertices).
+struct alignas(64) CellRecord {
+  double lo[3], hi[3];
+  int v[3];  // the vertices (an edge's third is -1)
+};
+template <class Cells>
+std::vector<CellRecord> cell_records(const Cells& cells, const Points& lo, const Points& hi) {
+  std::vector<CellRecord> rec(static_cast<std::size_t>(cells.rows()));
+  for (Eigen::Index t = 0; t < cells.rows(); ++t) {
+    CellRecord& c = rec[static_cast<std::size_t>(t)];
+    for (int k = 0; k < 3; ++k) {
+      c.lo[k] = lo(t, k);
+      c.hi[k] = hi(t, k);
+      c.v[k] = k < cells.cols() ? cells(t, k) : -1;
+    }
+  }
+  return rec;
+}
+
 // hits: the indices c < n of the active entries of scratch (PairForce or
 // EdgePairForce), ordered by their pair index, the order the forces are
 // summed in whatever the thread count.
@@ -327,15 +348,17 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
   const double pad = kQueryPad * a_;
   // Pair (node, t) at the anchor: the box test, then the exact distance
   // (the same expressions whichever side of the pair asks).
+  const std::vector<CellRecord> tris = cell_records(faces_, lo, hi);
   auto listed = [&](int node, int t, double& distance) {
-    if (faces_(t, 0) == node || faces_(t, 1) == node || faces_(t, 2) == node) return false;
-    // Cheap box test before the exact distance (on the rows' raw doubles:
-    // Eigen's row expressions cost a tenth of a rebuild here).
-    const double *p = anchor.data() + 3 * node, *tl = lo.data() + 3 * t, *th = hi.data() + 3 * t;
-    for (int k = 0; k < 3; ++k)
-      if (p[k] - th[k] > hs || tl[k] - p[k] > hs) return false;
-    distance = point_triangle_distance(row3(anchor, node), row3(anchor, faces_(t, 0)),
-                                       row3(anchor, faces_(t, 1)), row3(anchor, faces_(t, 2)))
+    // Cheap tests before the exact distance, without branches (as for the
+    // edge pairs): a triangle of the node's own, the box test.
+    const CellRecord& c = tris[static_cast<std::size_t>(t)];
+    const double* p = anchor.data() + 3 * node;
+    bool skip = (c.v[0] == node) | (c.v[1] == node) | (c.v[2] == node);
+    for (int k = 0; k < 3; ++k) skip |= (p[k] - c.hi[k] > hs) | (c.lo[k] - p[k] > hs);
+    if (skip) return false;
+    distance = point_triangle_distance(row3(anchor, node), row3(anchor, c.v[0]),
+                                       row3(anchor, c.v[1]), row3(anchor, c.v[2]))
                    .distance;
     return distance < hs;
   };
@@ -462,6 +485,7 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
   const double extent_sum = cell_boxes(edges_, anchor, lo, hi);
   const double cell = std::max(3.0 * hs_, ne > 0 ? extent_sum / static_cast<double>(ne) : 0.0);
   const SpatialHash grid(lo, hi, cell);
+  const std::vector<CellRecord> rec = cell_records(edges_, lo, hi);
   // Per moved edge i: (other edge e, distance) of its pairs, each unordered
   // pair once: with another moved edge only from the smaller of the two.
   std::vector<std::vector<std::pair<int, double>>> lists(moved_edges.size());
@@ -474,16 +498,20 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
     grid.query(
         lo.row(me).array() - (r + pad), hi.row(me).array() + (r + pad),
         [&](int other) {
-          if (other == me || (edge_moved[static_cast<std::size_t>(other)] && other < me)) return;
           // The pair as the lists hold it, first < second: the same
-          // expressions whichever edge asks.
+          // expressions whichever edge asks. The cheap tests (itself, asked
+          // from the other side, adjacent edges, the box test) are
+          // combined without branches: each alone is a coin toss, together
+          // they reject nine candidates in ten.
           const int i = std::min(me, other), e = std::max(me, other);
-          const int a0 = edges_(i, 0), a1 = edges_(i, 1), b0 = edges_(e, 0), b1 = edges_(e, 1);
-          if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return;  // adjacent edges
-          const double *li = lo.data() + 3 * i, *hi_i = hi.data() + 3 * i;
-          const double *le = lo.data() + 3 * e, *he = hi.data() + 3 * e;
-          for (int k = 0; k < 3; ++k)
-            if (li[k] - he[k] > r || le[k] - hi_i[k] > r) return;
+          const CellRecord &ci = rec[static_cast<std::size_t>(i)],
+                           &ce = rec[static_cast<std::size_t>(e)];
+          const int a0 = ci.v[0], a1 = ci.v[1], b0 = ce.v[0], b1 = ce.v[1];
+          bool skip =
+              (other == me) | ((edge_moved[static_cast<std::size_t>(other)] != 0) & (other < me));
+          skip |= (a0 == b0) | (a0 == b1) | (a1 == b0) | (a1 == b1);  // adjacent edges
+          for (int k = 0; k < 3; ++k) skip |= (ci.lo[k] - ce.hi[k] > r) | (ce.lo[k] - ci.hi[k] > r);
+          if (skip) return;
           const SegmentClosest c = segment_segment_distance(row3(anchor, a0), row3(anchor, a1),
                                                             row3(anchor, b0), row3(anchor, b1));
           if (!(c.distance < r)) return;
