@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "mesh/mesh.hpp"
@@ -34,11 +35,12 @@ class SpatialHash {
   // cell range of the query box [qlo, qhi]. That is a superset of the boxes
   // that intersect the query box. Visits are ordered by cell key, then by box
   // index, so they depend only on the input, never on threads. Thread-safe.
-  // Boxes b <= after are skipped before any other work (a search for the
-  // pairs b > a of a set with itself).
+  // Boxes b >= before are skipped before any other work (a search for the
+  // pairs b < a of a set with itself): a cell's boxes are ascending, so its
+  // scan stops at the first of them.
   template <class Visit>
   void query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi, Visit&& visit,
-             int after = -1) const;
+             int before = std::numeric_limits<int>::max()) const;
 
   double cell() const { return cell_; }
   std::size_t entries() const { return box_.size(); }
@@ -67,7 +69,7 @@ class SpatialHash {
 
 template <class Visit>
 void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi, Visit&& visit,
-                        int after) const {
+                        int before) const {
   if (box_.empty()) return;
   int lo[3], hi[3];
   for (int k = 0; k < 3; ++k) {
@@ -82,18 +84,20 @@ void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d&
   auto visit_cell = [&](int ix, int iy, int iz, std::size_t e0, std::size_t e1) {
     const unsigned need =
         (ix != lo[0] ? 1u : 0u) | (iy != lo[1] ? 2u : 0u) | (iz != lo[2] ? 4u : 0u);
-    // The two tests are coin tosses per entry: select without branches
-    // into a buffer, then visit in entry order.
+    // The cell's boxes below `before` are a prefix; the first-cell test is
+    // a coin toss per entry: select without branches into a buffer, then
+    // visit in entry order.
     int chosen[64];
-    for (std::size_t c0 = e0; c0 < e1; c0 += 64) {
+    for (std::size_t c0 = e0; c0 < e1 && box_[c0] < before; c0 += 64) {
       const std::size_t c1 = std::min(e1, c0 + 64);
       int n = 0;
-      for (std::size_t e = c0; e < c1; ++e) {
-        const int b = box_[e];
-        chosen[n] = b;
-        n += static_cast<int>(((first_[e] & need) == need) & (b > after));
+      std::size_t e = c0;
+      for (; e < c1 && box_[e] < before; ++e) {
+        chosen[n] = box_[e];
+        n += static_cast<int>((first_[e] & need) == need);
       }
       for (int k = 0; k < n; ++k) visit(chosen[k]);
+      if (e < c1) break;
     }
   };
   for (int iz = lo[2]; iz <= hi[2]; ++iz)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -487,7 +488,7 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
   const SpatialHash grid(lo, hi, cell);
   const std::vector<CellRecord> rec = cell_records(edges_, lo, hi);
   // Per moved edge i: (other edge e, distance) of its pairs, each unordered
-  // pair once: with another moved edge only from the smaller of the two.
+  // pair once: with another moved edge only from the larger of the two.
   std::vector<std::vector<std::pair<int, double>>> lists(moved_edges.size());
   const double r = edge_list_radius(), pad = kQueryPad * a_;  // as in relist_node_pairs
   const std::ptrdiff_t nm = static_cast<std::ptrdiff_t>(moved_edges.size());
@@ -508,7 +509,7 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
                            &ce = rec[static_cast<std::size_t>(e)];
           const int a0 = ci.v[0], a1 = ci.v[1], b0 = ce.v[0], b1 = ce.v[1];
           bool skip =
-              (other == me) | ((edge_moved[static_cast<std::size_t>(other)] != 0) & (other < me));
+              (other == me) | ((edge_moved[static_cast<std::size_t>(other)] != 0) & (other > me));
           skip |= (a0 == b0) | (a0 == b1) | (a1 == b0) | (a1 == b1);  // adjacent edges
           for (int k = 0; k < 3; ++k) skip |= (ci.lo[k] - ce.hi[k] > r) | (ce.lo[k] - ci.hi[k] > r);
           if (skip) return;
@@ -523,9 +524,9 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
             return;
           out.emplace_back(other, c.distance);
         },
-        // A full rebuild lists each pair under its smaller edge: the larger
-        // edges only, skipped before any other work.
-        all_moved ? me : -1);
+        // A full rebuild lists each pair under its larger edge: the smaller
+        // edges only, a prefix of every cell.
+        all_moved ? me : std::numeric_limits<int>::max());
   }
   struct Fresh {
     int first, second;

@@ -147,10 +147,10 @@ TEST(SpatialHash, ReportsEveryOverlappingBoxOnce) {
   }
 }
 
-TEST(SpatialHash, AfterSkipsTheLowerBoxesOnly) {
+TEST(SpatialHash, BeforeSkipsTheHigherBoxesOnly) {
   // A dense grid (cell 0.7, boxes up to 3) and a sparse one (2000^3 cells of
-  // 0.005, boxes up to 0.012): query(..., after) gives exactly the boxes
-  // b > after of the plain query, in the same order.
+  // 0.005, boxes up to 0.012): query(..., before) gives exactly the boxes
+  // b < before of the plain query, in the same order.
   for (const auto& [cell, size] : {std::pair{0.7, 3.0}, std::pair{0.005, 0.012}}) {
     std::mt19937 rng(5);
     Points lo, hi;
@@ -159,14 +159,14 @@ TEST(SpatialHash, AfterSkipsTheLowerBoxesOnly) {
     for (int q = 0; q < 50; ++q) {
       const Eigen::RowVector3d qlo = lo.row(q).array() - size / 4,
                                qhi = hi.row(q).array() + size / 4;
-      std::vector<int> all, after;
+      std::vector<int> all, before;
       grid.query(qlo, qhi, [&](int b) { all.push_back(b); });
       grid.query(
-          qlo, qhi, [&](int b) { after.push_back(b); }, q);
+          qlo, qhi, [&](int b) { before.push_back(b); }, q);
       std::vector<int> want;
       for (int b : all)
-        if (b > q) want.push_back(b);
-      EXPECT_EQ(after, want) << "query " << q << ", cell " << cell;
+        if (b < q) want.push_back(b);
+      EXPECT_EQ(before, want) << "query " << q << ", cell " << cell;
       EXPECT_TRUE(std::find(all.begin(), all.end(), q) != all.end());
     }
   }
