@@ -91,6 +91,14 @@ constexpr double kQueryPad = 1e-9;
 // moved per update; a partial update of a fifth of them took about as long
 // as a full rebuild) against the 2M-tet 0.0125 mesh (0.01-0.25%).
 constexpr double kFullRebuildFraction = 0.2;
+// Re-anchoring leads a node by its movement since its last anchor, at most
+// this fraction of reanchor_distance() (Contact::update). At the full
+// distance a re-anchored node would sit on the threshold of the next
+// update, which costs more than it saves when nodes wander (test_contact's
+// random walk: 64% of the nodes re-anchored per update instead of under
+// half); 0.75 still gives a steadily moving node 1.375 rebuild distances
+// of travel between updates instead of one.
+constexpr double kAnchorLead = 0.75;
 
 // Margin, in units of a, of the skip test in add_forces: far above the
 // rounding of distances between points of size 1 (1e-16), far below any
@@ -261,14 +269,28 @@ void Contact::update(const Points& x) {
       moved.push_back(n);
     }
   }
+  // A node is re-anchored ahead of where it is, along its movement since
+  // its last anchor, by that movement but at most kAnchorLead
+  // reanchor_distance(): a node moving steadily then travels 1.375 rebuild
+  // distances before it is due again instead of one, and every node stays
+  // within reanchor_distance() of its new anchor, so the skin argument
+  // holds as before (docs/design.md section 4.7, "Anchor lead").
+  auto led = [&](int n) -> Eigen::RowVector3d {
+    const Eigen::RowVector3d d = x.row(n) - anchor_.row(n);
+    const double len = d.norm();
+    if (!(len > 0.0)) return x.row(n);
+    return x.row(n) + (std::min(len, kAnchorLead * reanchor_distance()) / len) * d;
+  };
   // When many nodes moved (a coarse mesh grows nearly uniformly between
   // updates), re-listing their pairs from both sides costs more than
   // listing all pairs once: every node is re-anchored instead.
   if (moved.size() > kFullRebuildFraction * static_cast<double>(surface_nodes_.size())) {
-    rebuild(x);
+    Points ahead = x;
+    for (int n : surface_nodes_) ahead.row(n) = led(n);
+    rebuild(ahead);
     return;
   }
-  for (int n : moved) anchor_.row(n) = x.row(n);
+  for (int n : moved) anchor_.row(n) = led(n);
   relist_node_pairs(anchor_, is_moved, moved);
   relist_edge_pairs(anchor_, is_moved);
   reanchored_ += moved.size();

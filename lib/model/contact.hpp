@@ -112,7 +112,10 @@ class Contact {
   // all rows are kept). Throws Error on a non-finite surface position.
   void rebuild(const Points& anchor);
   // Re-anchors only the surface nodes of x (#V x 3) that are more than
-  // reanchor_distance() from their anchors, at x, and lists again every pair
+  // reanchor_distance() from their anchors, ahead of x along their
+  // movement since their last anchor (by that movement, at most 0.75
+  // reanchor_distance(): docs/design.md section 4.7, "Anchor lead"; when
+  // over a fifth moved, all nodes so in a full rebuild), and lists again every pair
   // one of them belongs to (as the node, a triangle's vertex or an edge's
   // end); the other pairs keep their anchor distances. The lists are then
   // exactly those rebuild() gives at the new anchors (every node's own), so
@@ -129,8 +132,9 @@ class Contact {
   std::size_t reanchored_nodes() const { return reanchored_; }
   std::size_t rebuilds() const { return rebuilds_; }
   std::size_t updates() const { return updates_; }
-  // #V x 3 positions of the last rebuild (0 rows before the first); after
-  // update(), each surface node's own anchor.
+  // #V x 3 anchor positions (0 rows before the first rebuild): rebuild(a)
+  // sets them to a; update() moves those of the nodes it re-anchors (ahead
+  // of their positions; a full rebuild inside it, all of them).
   const Points& anchor() const { return anchor_; }
   // ADDS contact and midplane forces at positions x (#V x 3) to f (#V x 3).
   // Deterministic for any thread count. Throws Error if x or f has the wrong

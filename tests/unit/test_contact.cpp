@@ -1128,3 +1128,40 @@ TEST(Contact, UpdateListsWhatAFullRebuildAtItsAnchorsLists) {
   }
   omp_set_num_threads(omp_get_num_procs());
 }
+
+// update() anchors a moved node ahead of it along its movement since its
+// last anchor (at most 0.75 reanchor_distance() ahead): a sheet sliding
+// steadily is then due for a new list every 1.375 rebuild distances of
+// travel instead of every one, while every node stays within
+// reanchor_distance() of its anchor and the forces stay those of a contact
+// rebuilt at the current positions, to the bit.
+TEST(Contact, UpdateAnchorsAheadAlongTheMotion) {
+  const TwoSheets s = two_sheets(16, 7);
+  Contact c = sheet_contact(s);
+  const double delta = c.rebuild_distance(), v = 0.05 * delta;  // travel per step
+  const Eigen::Index nv = s.x.rows(), upper = 16 * 16;
+  Points x = s.x;
+  std::vector<int> due;  // steps at which the lists were updated
+  for (int k = 0; k < 240; ++k) {
+    for (Eigen::Index i = upper; i < nv; ++i) x(i, 0) += v;
+    if (c.needs_rebuild(x)) {
+      c.update(x);
+      due.push_back(k);
+      ASSERT_FALSE(c.needs_rebuild(x)) << "step " << k;
+      for (int n : c.surface_nodes())
+        ASSERT_LE((x.row(n) - c.anchor().row(n)).norm(), c.reanchor_distance() * (1 + 1e-12))
+            << "node " << n << ", step " << k;
+    }
+    Contact fresh = sheet_contact(s);
+    fresh.rebuild(x);
+    Points F1 = Points::Zero(nv, 3), F2 = F1;
+    c.add_forces(x, F1);
+    fresh.add_forces(x, F2);
+    ASSERT_EQ(0, std::memcmp(F1.data(), F2.data(), sizeof(double) * F1.size())) << "step " << k;
+  }
+  ASSERT_GE(due.size(), 4u);
+  // Anchored at x, the sheet would be due every delta / v = 20 steps;
+  // anchored 0.375 delta ahead, every 1.375 delta / v = 27.5.
+  for (std::size_t q = 2; q < due.size(); ++q) EXPECT_GE(due[q] - due[q - 1], 27) << "update " << q;
+  EXPECT_GT(c.active_pairs(x), 50u);
+}
