@@ -99,6 +99,13 @@ constexpr double kFullRebuildFraction = 0.2;
 // half); 0.75 still gives a steadily moving node 1.375 rebuild distances
 // of travel between updates instead of one.
 constexpr double kAnchorLead = 0.75;
+// ... and only when its velocity is within acos(kLeadCosine) = 26 degrees
+// of that movement. With 0.5 (60 degrees) a random walk whose velocity is
+// its last step was led often enough to be re-anchored 16% more than
+// without velocities (test_contact); with 0.9, 5% more, while the default
+// brain keeps the whole gain (34 -> 36 GW: 21,850 node-times re-anchored,
+// 21,810 with 0.5, 28,905 without the lead).
+constexpr double kLeadCosine = 0.9;
 
 // Margin, in units of a, of the skip test in add_forces: far above the
 // rounding of distances between points of size 1 (1e-16), far below any
@@ -252,12 +259,13 @@ void Contact::rebuild(const Points& anchor) {
   ++rebuilds_;
 }
 
-void Contact::update(const Points& x) {
+void Contact::update(const Points& x, const Points* v) {
   if (anchor_.rows() != num_points_) {
     rebuild(x);
     return;
   }
   check_rows(x, "positions");
+  if (v) check_rows(*v, "velocities");
   const double lim2 = reanchor_distance() * reanchor_distance();
   std::vector<char> is_moved(static_cast<std::size_t>(num_points_), 0);
   std::vector<int> moved;
@@ -269,16 +277,23 @@ void Contact::update(const Points& x) {
       moved.push_back(n);
     }
   }
-  // A node is re-anchored ahead of where it is, along its movement since
-  // its last anchor, by that movement but at most kAnchorLead
-  // reanchor_distance(): a node moving steadily then travels 1.375 rebuild
-  // distances before it is due again instead of one, and every node stays
-  // within reanchor_distance() of its new anchor, so the skin argument
-  // holds as before (docs/design.md section 4.7, "Anchor lead").
+  // Given velocities, a node whose velocity points along its movement
+  // since its last anchor (within kLeadCosine: the motion persists) is
+  // re-anchored ahead of where it is, along that movement, by the movement
+  // but at most kAnchorLead reanchor_distance(): a node moving steadily
+  // then travels 1.375 rebuild distances before it is due again instead of
+  // one. A wandering node (velocity across or against its movement) is
+  // anchored where it is, since a lead would only put it nearer the next
+  // threshold. Every node stays within reanchor_distance() of its new
+  // anchor, so the skin argument holds as before (docs/design.md section
+  // 4.7, "Anchor lead").
   auto led = [&](int n) -> Eigen::RowVector3d {
-    const Eigen::RowVector3d d = x.row(n) - anchor_.row(n);
-    const double len = d.norm();
-    if (!(len > 0.0)) return x.row(n);
+    if (!v) return x.row(n);
+    const Eigen::RowVector3d d = x.row(n) - anchor_.row(n), vn = v->row(n);
+    const double len = d.norm(), speed = vn.norm();
+    // `!(... > ...)` also keeps a non-finite movement or velocity at x.
+    if (!(d.dot(vn) > kLeadCosine * len * speed) || !(len > 0.0) || !std::isfinite(len))
+      return x.row(n);
     return x.row(n) + (std::min(len, kAnchorLead * reanchor_distance()) / len) * d;
   };
   // When many nodes moved (a coarse mesh grows nearly uniformly between

@@ -112,17 +112,19 @@ class Contact {
   // all rows are kept). Throws Error on a non-finite surface position.
   void rebuild(const Points& anchor);
   // Re-anchors only the surface nodes of x (#V x 3) that are more than
-  // reanchor_distance() from their anchors, ahead of x along their
-  // movement since their last anchor (by that movement, at most 0.75
-  // reanchor_distance(): docs/design.md section 4.7, "Anchor lead"; when
-  // over a fifth moved, all nodes so in a full rebuild), and lists again every pair
-  // one of them belongs to (as the node, a triangle's vertex or an edge's
-  // end); the other pairs keep their anchor distances. The lists are then
-  // exactly those rebuild() gives at the new anchors (every node's own), so
-  // a restart from the stored anchors continues with the same bytes. Call
-  // it where rebuild(x) would be called, after needs_rebuild(x); without an
-  // anchor it is rebuild(x). Throws as rebuild does.
-  void update(const Points& x);
+  // reanchor_distance() from their anchors (all of them, in a full
+  // rebuild, when more than a fifth did) and lists again every pair one of
+  // them belongs to (as the node, a triangle's vertex or an edge's end);
+  // the other pairs keep their anchor distances. A node is anchored at x,
+  // or, given velocities v (#V x 3) and a velocity within 26 degrees of its
+  // movement since its last anchor, ahead of x along that movement by the
+  // movement but at most 0.75 reanchor_distance() (docs/design.md section
+  // 4.7, "Anchor lead"). The lists are then exactly those rebuild() gives
+  // at the new anchors (every node's own), so a restart from the stored
+  // anchors continues with the same bytes. Call it where rebuild(x) would
+  // be called, after needs_rebuild(x); without an anchor it is rebuild(x).
+  // Throws as rebuild does, or on v of the wrong row count.
+  void update(const Points& x, const Points* v = nullptr);
   // 0.5 rebuild_distance(): after update() every surface node is within
   // it of its anchor, so the next update is due only when one has moved
   // another half of the rebuild distance (docs/design.md section 4.7).

@@ -80,8 +80,9 @@ class ElasticBody {
   std::vector<double> vv_, gm_, q_, energy_;
   // per node: J_n, Vn0, pressure p_n
   std::vector<double> jn_, vn0_, pn_;
-  std::vector<double> x4_;     // #V x 4: positions padded for vector loads
-  std::vector<double> slots_;  // kForceSlot #Tp: D = dE/dA per tet (force_passes.hpp)
+  std::vector<double> x4_;  // #V x 4: positions padded for vector loads
+  std::vector<double>
+      slots_;  // kForceSlot #Tp + kForceSlotPad: D = dE/dA per tet (force_passes.hpp)
   std::array<WorkClaims, kForceLoops> claims_;  // the passes' loop claims
 };
 

@@ -123,7 +123,7 @@ long Simulation::compute_forces(double t, double* energy) {
   if (contact_) {
     // Only the nodes that moved are re-anchored and their pairs re-listed
     // (the lists stay those of a full rebuild at the anchors).
-    if (contact_->anchor().rows() == 0 || contact_->needs_rebuild(x_)) contact_->update(x_);
+    if (contact_->anchor().rows() == 0 || contact_->needs_rebuild(x_)) contact_->update(x_, &v_);
     // Node masses at t bound every pair's stiffness (docs/design.md section 4.7).
     const std::vector<double>& vn = body_.nodal_volume0();
     mass_.resize(vn.size());

@@ -170,6 +170,24 @@ TEST(SpatialHash, BeforeSkipsTheHigherBoxesOnly) {
       EXPECT_TRUE(std::find(all.begin(), all.end(), q) != all.end());
     }
   }
+  // Crowded cells (hundreds of boxes each; the selection runs in chunks of
+  // 64): bounds at and around the chunk borders.
+  std::mt19937 rng(8);
+  Points lo, hi;
+  random_boxes(rng, 700, 2.0, lo, hi);
+  const SpatialHash grid(lo, hi, 6.0);
+  const Eigen::RowVector3d qlo(2, 2, 2), qhi(7, 7, 7);
+  std::vector<int> all;
+  grid.query(qlo, qhi, [&](int b) { all.push_back(b); });
+  ASSERT_GT(all.size(), 300u);
+  for (int bound : {0, 1, 63, 64, 65, 127, 128, 129, 300, 699, 700}) {
+    std::vector<int> before, want;
+    grid.query(
+        qlo, qhi, [&](int b) { before.push_back(b); }, bound);
+    for (int b : all)
+      if (b < bound) want.push_back(b);
+    EXPECT_EQ(before, want) << "bound " << bound;
+  }
 }
 
 TEST(SpatialHash, HugeSparseGridUsesWideKeys) {
@@ -1129,23 +1147,27 @@ TEST(Contact, UpdateListsWhatAFullRebuildAtItsAnchorsLists) {
   omp_set_num_threads(omp_get_num_procs());
 }
 
-// update() anchors a moved node ahead of it along its movement since its
-// last anchor (at most 0.75 reanchor_distance() ahead): a sheet sliding
-// steadily is then due for a new list every 1.375 rebuild distances of
-// travel instead of every one, while every node stays within
-// reanchor_distance() of its anchor and the forces stay those of a contact
-// rebuilt at the current positions, to the bit.
+// update(x, v) anchors a moved node whose velocity follows its movement
+// since its last anchor (within 26 degrees) ahead of it along that movement
+// (at most 0.75 reanchor_distance()): a sheet sliding steadily is then due for a new list
+// every 1.375 rebuild distances of travel instead of every one, while every
+// node stays within reanchor_distance() of its anchor and the forces stay
+// those of a contact rebuilt at the current positions, to the bit. Nodes on
+// a random walk (velocity = their last step) are seldom led, so they are
+// re-anchored hardly more often than without velocities (3986 against
+// 3801; 4392 with a 60-degree gate).
 TEST(Contact, UpdateAnchorsAheadAlongTheMotion) {
   const TwoSheets s = two_sheets(16, 7);
-  Contact c = sheet_contact(s);
-  const double delta = c.rebuild_distance(), v = 0.05 * delta;  // travel per step
   const Eigen::Index nv = s.x.rows(), upper = 16 * 16;
-  Points x = s.x;
+  Contact c = sheet_contact(s);
+  const double delta = c.rebuild_distance(), speed = 0.05 * delta;  // travel per step
+  Points x = s.x, v = Points::Zero(nv, 3);
+  for (Eigen::Index i = upper; i < nv; ++i) v(i, 0) = speed;
   std::vector<int> due;  // steps at which the lists were updated
   for (int k = 0; k < 240; ++k) {
-    for (Eigen::Index i = upper; i < nv; ++i) x(i, 0) += v;
+    x += v;
     if (c.needs_rebuild(x)) {
-      c.update(x);
+      c.update(x, &v);
       due.push_back(k);
       ASSERT_FALSE(c.needs_rebuild(x)) << "step " << k;
       for (int n : c.surface_nodes())
@@ -1164,4 +1186,24 @@ TEST(Contact, UpdateAnchorsAheadAlongTheMotion) {
   // anchored 0.375 delta ahead, every 1.375 delta / v = 27.5.
   for (std::size_t q = 2; q < due.size(); ++q) EXPECT_GE(due[q] - due[q - 1], 27) << "update " << q;
   EXPECT_GT(c.active_pairs(x), 50u);
+
+  // A random walk: every 8th node fast, the rest creeping; the same walk
+  // with and without its velocities.
+  std::size_t reanchored[2];
+  for (int with_v : {0, 1}) {
+    Contact w = sheet_contact(s);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Points y = s.x, step = Points::Zero(nv, 3);
+    for (int k = 0; k < 300; ++k) {
+      for (Eigen::Index i = 0; i < nv; ++i)
+        for (int d = 0; d < 3; ++d) step(i, d) = (i % 8 == 0 ? 0.3 : 0.01) * delta * u(rng);
+      y += step;
+      if (w.needs_rebuild(y)) w.update(y, with_v ? &step : nullptr);
+      ASSERT_FALSE(w.needs_rebuild(y));
+    }
+    reanchored[with_v] = w.reanchored_nodes();
+  }
+  EXPECT_LE(reanchored[1], reanchored[0] * 11 / 10)
+      << "led " << reanchored[1] << " against " << reanchored[0];
 }
