@@ -31,37 +31,32 @@ grep -q "grow 22 -> 22.5" extend.log && fail "a longer GA list re-ran an existin
 grep -q "^23.5\b\|,23.5," r1/table.csv || fail "table.csv lacks the new state"
 demo_pipeline w1 r1 > shorten.log 2>&1 || { cat shorten.log; fail "make back to the short list failed"; }
 
-# Interrupted during grow, then resumed: same final bytes.
-# The tiny grow lasts a fraction of a second, so the kill can miss it on a
-# busy machine: then start over (at most 5 tries) rather than pass untested.
-# The grow to end is found among this pipeline's own descendants (by parent
-# pid) and killed by its pid: never by a name pattern, which could hit another
-# run's grow on the same machine.
-grow_of() {  # grow_of PID: pid of a grow below PID writing w2's first segment
-  local c
-  for c in $(pgrep -P "$1"); do
-    if [ "$(cat /proc/$c/comm 2>/dev/null)" = grow ] &&
-       tr '\0' ' ' < /proc/$c/cmdline 2>/dev/null | grep -q "w2/state-GA22.vtu"; then
-      echo "$c"; return 0
-    fi
-    grow_of "$c" && return 0
-  done
-  return 1
-}
-killed=0
-for try in 1 2 3 4 5; do
-  rm -rf w2 r2
-  demo_pipeline w2 r2 > make2.log 2>&1 &
-  pid=$!
-  gpid=
-  for _ in $(seq 1 400); do gpid=$(grow_of $pid) && break; sleep 0.02; done
-  # The grow may end between finding and killing it: a failed kill is a
-  # miss (the next try starts over), not the end of this test (under set -e
-  # the last command of an && list would end it, silently).
-  if [ -n "$gpid" ]; then kill "$gpid" 2>/dev/null || true; fi
-  if ! wait $pid; then killed=1; break; fi
-done
-[ $killed -eq 1 ] || fail "could not interrupt the pipeline during grow in 5 tries"
+# Interrupted during grow, then resumed: same final bytes. The tiny grow
+# lasts about 40 ms, too short to be found and killed reliably while it
+# runs, so the interrupted run takes its tools from a folder of links whose
+# grow is a wrapper: it starts the real grow, stops it at once (SIGSTOP)
+# and writes its pid; the test kills that pid (never a name pattern). So
+# the kill lands at grow's start; kills at random points inside grow are
+# tests/cli/fault_kill_resume.sh's.
+mkdir -p wrap
+for t in "$BIN"/*; do ln -sf "$t" wrap/; done
+rm -f wrap/grow grow.pid
+cat > wrap/grow <<WRAP
+#!/bin/bash
+"$BIN/grow" "\$@" &
+g=\$!
+kill -STOP \$g
+echo \$g > "$PWD/grow.pid.tmp" && mv "$PWD/grow.pid.tmp" "$PWD/grow.pid"
+wait \$g
+WRAP
+chmod +x wrap/grow
+rm -rf w2 r2
+demo_pipeline w2 r2 BIN="$PWD/wrap" > make2.log 2>&1 &
+pid=$!
+for _ in $(seq 1 1000); do [ -s grow.pid ] && break; sleep 0.01; done
+[ -s grow.pid ] || { kill "$pid" 2>/dev/null; fail "the wrapped grow never started"; }
+kill -KILL "$(cat grow.pid)"
+if wait $pid; then fail "the pipeline went on after its grow was killed"; fi
 [ -e w2/state-GA22.5.vtu ] && fail "a half-written state survived the kill"
 demo_pipeline w2 r2 > make3.log 2>&1 || { cat make3.log; fail "resumed pipeline failed"; }
 for f in state-GA23.vtu surface-GA23.vtu gi-GA23.json; do
