@@ -291,9 +291,9 @@ void Contact::update(const Points& x, const Points* v) {
     if (!v) return x.row(n);
     const Eigen::RowVector3d d = x.row(n) - anchor_.row(n), vn = v->row(n);
     const double len = d.norm(), speed = vn.norm();
-    // `!(... > ...)` also keeps a non-finite movement or velocity at x.
-    if (!(d.dot(vn) > kLeadCosine * len * speed) || !(len > 0.0) || !std::isfinite(len))
-      return x.row(n);
+    // `!(... > ...)` also keeps a node that did not move, or a non-finite
+    // movement or velocity, at x (an infinite len would give inf / inf).
+    if (!(d.dot(vn) > kLeadCosine * len * speed) || !std::isfinite(len)) return x.row(n);
     return x.row(n) + (std::min(len, kAnchorLead * reanchor_distance()) / len) * d;
   };
   // When many nodes moved (a coarse mesh grows nearly uniformly between

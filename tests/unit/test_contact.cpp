@@ -180,6 +180,11 @@ TEST(SpatialHash, BeforeSkipsTheHigherBoxesOnly) {
   std::vector<int> all;
   grid.query(qlo, qhi, [&](int b) { all.push_back(b); });
   ASSERT_GT(all.size(), 300u);
+  for (int b = 0; b < lo.rows(); ++b) {  // every box that meets the query, by brute force
+    if ((lo.row(b).array() <= qhi.array()).all() && (hi.row(b).array() >= qlo.array()).all()) {
+      EXPECT_TRUE(std::find(all.begin(), all.end(), b) != all.end()) << "box " << b;
+    }
+  }
   for (int bound : {0, 1, 63, 64, 65, 127, 128, 129, 300, 699, 700}) {
     std::vector<int> before, want;
     grid.query(
