@@ -48,6 +48,8 @@ struct Options {
   std::optional<EigenpairChoice> band6;
   bool no_clip = false;
   int max_iterations = 3000;
+  int max_steps = 0;
+  std::string lanczos = "unrestarted";
   int slice = 0;
   double max_memory_gib = 0;
   bool allow_pinched = false;
@@ -189,7 +191,9 @@ EigenPairs eigenpairs(const SparseMatrixd& L, const SparseMatrixd& B, int n, std
   if (opt.band6) choose_band6(L, B, low, n, area, src, mem);
   const int N = opt.eigenpairs;
   EigenSolveOptions o;
+  o.method = opt.lanczos == "arpack" ? LanczosMethod::arpack : LanczosMethod::unrestarted;
   o.max_iterations = opt.max_iterations;
+  o.max_steps = opt.max_steps;
   o.slice_eigenpairs = opt.slice;
   o.workers = threads();
   Progress bar("spangy eigen-solve", 1.0, quiet());
@@ -287,8 +291,18 @@ void usage(App& app) {
   app.add_option("--curvature-array", opt.curvature_array, "point array name for --curvature")
       ->capture_default_str();
   app.add_flag("--no-clip", opt.no_clip, "keep curvature outliers (no z-score 3 clipping)");
-  app.add_option("--max-iterations", opt.max_iterations, "ARPACK restarts allowed per Lanczos run")
+  app.add_option("--lanczos", opt.lanczos,
+                 "Lanczos method: unrestarted (own, one Gram-Schmidt pass per step) or "
+                 "arpack (ARPACK's dsaupd with implicit restarts; the reference)")
+      ->check(IsMember({"unrestarted", "arpack"}))
+      ->capture_default_str();
+  app.add_option("--max-iterations", opt.max_iterations,
+                 "--lanczos arpack: ARPACK restarts allowed per Lanczos run")
       ->check(PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--max-steps", opt.max_steps,
+                 "--lanczos unrestarted: Lanczos vectors allowed per run; 0 = 6 nev + 100")
+      ->check(NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--slice-eigenpairs", opt.slice,
                  "eigenpairs per spectrum slice (Lanczos run); 0 = automatic")

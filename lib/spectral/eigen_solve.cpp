@@ -4,6 +4,7 @@
 
 #include "spectral/eigen_solve.hpp"
 #include "spectral/arpack_blas.hpp"
+#include "spectral/lanczos.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
@@ -113,11 +114,13 @@ void starting_vector(double* r, int n) {
 
 struct RunStatus {
   int info = 0;        // ARPACK info of the failing call (0 = fine)
-  int stage = 0;       // 0 ok, 1 dsaupd, 3 too few converged, 4 exception
-  int iterations = 0;  // iparam(3) on return
+  int stage = 0;       // 0 ok, 1 dsaupd, 3 too few converged, 4 exception, 5 own Lanczos
+  int iterations = 0;  // iparam(3) on return; Lanczos steps with the own method
   int nconv = 0;       // iparam(5)
   int done = 0;
-  double solve_cpu = 0, arpack_cpu = 0, ritz_cpu = 0;  // CPU seconds of this run
+  int second_passes = 0;  // own method: second Gram-Schmidt passes
+  // CPU seconds of this run: solves, Lanczos itself (ARPACK or ours), Ritz vectors
+  double solve_cpu = 0, arpack_cpu = 0, ritz_cpu = 0;
   std::atomic<long> applies{0};
 };
 
@@ -149,8 +152,8 @@ struct AlignedBuffer {
 // (memory bound, the largest cost on big meshes); one blocked product
 // V * S gives the same vectors, followed by dseupd's purification step for
 // shift-invert (z += r s_ncv / theta, one step of inverse iteration).
-void lanczos_run(const Factor& f, const SparseMatrixd& B, int nev, int ncv, int maxit, double tol,
-                 double* values, double* vectors, RunStatus& st) {
+void arpack_run(const Factor& f, const SparseMatrixd& B, int nev, int ncv, int maxit, double tol,
+                double* values, double* vectors, RunStatus& st) {
   const int n = static_cast<int>(B.rows());
   int ido = 0, info = 1;
   const int lworkl = ncv * (ncv + 8);
@@ -236,9 +239,40 @@ void lanczos_run(const Factor& f, const SparseMatrixd& B, int nev, int ncv, int 
   st.ritz_cpu = thread_cpu() - t_ritz;
 }
 
+// Lanczos vectors an unrestarted run of nev eigenpairs may make: about 2.1
+// per eigenpair suffice on lh.gii, so the default leaves a wide margin
+// (the basis's unused columns cost no memory).
+int step_limit(int nev, int max_steps) {
+  return max_steps > 0 ? max_steps : 6 * nev + 100;
+}
+
+// The same run by our unrestarted Lanczos (spectral/lanczos.hpp), from the
+// same starting vector.
+void unrestarted_run(const Factor& f, const SparseMatrixd& L, const SparseMatrixd& B, int nev,
+                     int max_steps, double tol, double* values, double* vectors, RunStatus& st) {
+  const int n = static_cast<int>(B.rows());
+  AlignedBuffer start(n);
+  starting_vector(start.p, n);
+  ShiftInvertProblem p;
+  p.L = &L;
+  p.B = &B;
+  p.sigma = f.sigma;
+  p.solve = [&f](const double* x, double* y) { f.ldlt->solve(x, y); };
+  LanczosCounters c;
+  const bool ok = lanczos_shift_invert(p, start.p, nev, std::min(n, step_limit(nev, max_steps)),
+                                       tol, values, vectors, c, &st.applies);
+  st.iterations = c.steps;
+  st.nconv = c.converged;
+  st.second_passes = c.second_passes;
+  st.solve_cpu = c.solve_cpu;
+  st.arpack_cpu = c.lanczos_cpu;
+  st.ritz_cpu = c.ritz_cpu;
+  if (!ok) st.stage = 5;
+}
+
 // Plain copy of a RunStatus, kept after the shared mapping is gone.
 struct RunOutcome {
-  int info = 0, stage = 0, iterations = 0, nconv = 0, done = 0;
+  int info = 0, stage = 0, iterations = 0, nconv = 0, done = 0, second_passes = 0;
   double solve_cpu = 0, arpack_cpu = 0, ritz_cpu = 0;
 };
 
@@ -251,9 +285,16 @@ struct RunSpec {
   RunOutcome outcome;
 };
 
-[[noreturn]] void throw_run_failure(const RunSpec& r, int maxit) {
+[[noreturn]] void throw_run_failure(const RunSpec& r, int maxit, int max_steps) {
   const RunOutcome& s = r.outcome;
   std::ostringstream m;
+  if (s.stage == 5) {
+    m << "eigen-solve did not converge: the unrestarted Lanczos converged only " << s.nconv
+      << " of " << r.nev << " eigenpairs in " << s.iterations << " steps (limit "
+      << step_limit(r.nev, max_steps) << "), shift sigma = " << num(r.factor->sigma)
+      << "; raise --max-steps";
+    throw Error(m.str());
+  }
   m << "eigen-solve did not converge: ARPACK ";
   if (s.stage == 1)
     m << "dsaupd info = " << s.info;
@@ -271,9 +312,9 @@ struct RunSpec {
 // Runs every Lanczos run, `workers` at a time in forked processes
 // (spectral/process_pool.hpp; ARPACK is not reentrant). Results do not
 // depend on `workers`.
-void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& B, int maxit, double tol,
-                  int workers, const EigenSolveOptions& opt, long& applies_done,
-                  double applies_total) {
+void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& L, const SparseMatrixd& B,
+                  int maxit, double tol, int workers, const EigenSolveOptions& opt,
+                  long& applies_done, double applies_total) {
   const int n = static_cast<int>(B.rows());
   const int nr = static_cast<int>(runs.size());
   // Shared block: statuses, then values and vectors per run, each 64-byte
@@ -307,8 +348,12 @@ void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& B, int maxit,
   const std::vector<TaskResult> result = run_tasks(
       nr, workers,
       [&](int k) {
-        lanczos_run(*runs[k].factor, B, runs[k].nev, runs[k].ncv, maxit, tol, values_of(k),
-                    vectors_of(k), status[k]);
+        if (opt.method == LanczosMethod::arpack)
+          arpack_run(*runs[k].factor, B, runs[k].nev, runs[k].ncv, maxit, tol, values_of(k),
+                     vectors_of(k), status[k]);
+        else
+          unrestarted_run(*runs[k].factor, L, B, runs[k].nev, opt.max_steps, tol, values_of(k),
+                          vectors_of(k), status[k]);
       },
       progress, "eigen-solve");
   applies_done += applies_now();
@@ -321,11 +366,12 @@ void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& B, int maxit,
     status[k].done = result[k].done;
   }
   for (int k = 0; k < nr; ++k)
-    runs[k].outcome = {status[k].info,       status[k].stage,   status[k].iterations,
-                       status[k].nconv,      status[k].done,    status[k].solve_cpu,
-                       status[k].arpack_cpu, status[k].ritz_cpu};
+    runs[k].outcome = {status[k].info,      status[k].stage,      status[k].iterations,
+                       status[k].nconv,     status[k].done,       status[k].second_passes,
+                       status[k].solve_cpu, status[k].arpack_cpu, status[k].ritz_cpu};
   for (int k = 0; k < nr; ++k)
-    if (runs[k].outcome.stage != 0 || !runs[k].outcome.done) throw_run_failure(runs[k], maxit);
+    if (runs[k].outcome.stage != 0 || !runs[k].outcome.done)
+      throw_run_failure(runs[k], maxit, opt.max_steps);
 }
 
 // Piecewise-linear counting function through inertia points (sigma, count).
@@ -513,12 +559,12 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
   out.values.resize(N);
   out.vectors.resize(n, N);
   if (!slice) {
-    execute_runs(runs, B, maxit, tol, 1, opt, applies, total);
+    execute_runs(runs, L, B, maxit, tol, 1, opt, applies, total);
     for (int i = 0; i < N; ++i) out.values[i] = runs[0].values[i];
     out.vectors = runs[0].vectors.leftCols(N);
   } else {
     for (int attempt = 0;; ++attempt) {
-      execute_runs(runs, B, maxit, tol, opt.workers, opt, applies, total);
+      execute_runs(runs, L, B, maxit, tol, opt.workers, opt, applies, total);
       // first index covered by each run
       bool again = false;
       const int nk = static_cast<int>(runs.size());
@@ -617,7 +663,8 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
   out.stats.slices = static_cast<int>(runs.size());
   out.stats.operator_applies = applies;
   for (auto& r : runs) {
-    out.stats.restarts += r.outcome.iterations;
+    if (opt.method == LanczosMethod::arpack) out.stats.restarts += r.outcome.iterations;
+    out.stats.second_passes += r.outcome.second_passes;
     out.stats.solve_cpu_s += r.outcome.solve_cpu;
     out.stats.arpack_cpu_s += r.outcome.arpack_cpu;
     out.stats.ritz_cpu_s += r.outcome.ritz_cpu;

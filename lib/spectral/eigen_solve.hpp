@@ -1,7 +1,7 @@
 // The N smallest eigenpairs of the generalised symmetric problem
 // L phi = lambda B phi (L positive semi-definite, B positive definite), by
-// ARPACK's shift-invert Lanczos (dsaupd/dseupd, bmat 'G', mode 3) with a
-// sparse LDL^T factorisation of L - sigma B.
+// shift-invert Lanczos (our own unrestarted one, spectral/lanczos.hpp, or
+// ARPACK's dsaupd in mode 3) with a sparse LDL^T factorisation of L - sigma B.
 //
 // Large N is split into spectrum slices: one Lanczos run per shift sigma_k,
 // each asking only for the eigenpairs near its shift (small Krylov basis).
@@ -23,9 +23,21 @@
 
 namespace foldkit {
 
+// The Lanczos method of every run: our own unrestarted one
+// (spectral/lanczos.hpp: one Gram-Schmidt pass per step and no restarts,
+// about half of ARPACK's CPU on large meshes), or ARPACK's dsaupd (implicit
+// restarts, two Gram-Schmidt passes per step; kept as the independent
+// reference the tests compare with).
+enum class LanczosMethod { unrestarted, arpack };
+
 struct EigenSolveOptions {
+  LanczosMethod method = LanczosMethod::unrestarted;
   // ARPACK implicit restarts allowed per Lanczos run (iparam(3)).
   int max_iterations = 3000;
+  // Unrestarted method: Lanczos vectors allowed per run of nev eigenpairs before
+  // it counts as not converged; 0 = 6 nev + 100 (capped at #V). Unused
+  // columns of the basis are never touched, so they cost no memory.
+  int max_steps = 0;
   // ARPACK relative accuracy of Ritz values; 0 = machine precision.
   // (Looser values save a restart now and then but let Lanczos stop before
   // it has found every copy of a repeated eigenvalue.)
@@ -46,7 +58,8 @@ struct EigenSolveStats {
   double lanczos_s = 0;        // wall time of the Lanczos runs
   int slices = 0;              // Lanczos runs
   long operator_applies = 0;   // solves with L - sigma B, all runs
-  int restarts = 0;            // ARPACK restarts, all runs
+  int restarts = 0;            // ARPACK restarts, all runs (0 with the unrestarted method)
+  long second_passes = 0;      // unrestarted method: second Gram-Schmidt passes, all runs
   // CPU seconds summed over runs: solves with L - sigma B, ARPACK itself
   // (re-orthogonalisation, restarts), Ritz vector assembly.
   double solve_cpu_s = 0, arpack_cpu_s = 0, ritz_cpu_s = 0;

@@ -9,7 +9,9 @@
 //     each with its own LDL^T factor of L - sigma B, all held at once;
 //   - each Lanczos run holds a basis of ncv = 2 nev + 1 vectors of #V doubles
 //     (plus ncv^2 tridiagonal work), runs go `workers` at a time in forked
-//     processes, each with its own basis;
+//     processes, each with its own basis (ARPACK's ncv; the unrestarted
+//     method touches the vectors it reaches, about 2.1 nev + 1 on lh.gii,
+//     which the model's 1.25 N / K + 10 eigenpairs per run cover);
 //   - the results of all runs (about 1.25 N eigenvectors with the overlaps)
 //     sit in one block, are copied out of it (twice that for a moment), then
 //     into the #V by N eigenvector matrix;

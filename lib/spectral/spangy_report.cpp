@@ -105,7 +105,8 @@ nlohmann::ordered_json spangy_report(const SpangyReportInput& in) {
   if (in.solver)
     j["eigen_solver"] = {{"slices", in.solver->slices},
                          {"operator_applies", in.solver->operator_applies},
-                         {"restarts", in.solver->restarts}};
+                         {"restarts", in.solver->restarts},
+                         {"second_passes", in.solver->second_passes}};
   // Depends on --threads (workers): like timings_s, not part of the result.
   j["memory_estimate_gib"] = in.memory_estimate_gib;
   json bands = json::array();

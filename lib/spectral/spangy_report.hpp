@@ -53,7 +53,7 @@ std::array<double, 2> band_lambda_range(int k, double lambda_1);
 // band_power, relative_power (power / sum of bands 1.., null for B0 or when
 // that sum is not positive), folding_power (B4 + B5 + B6, null with fewer
 // than 7 bands), parcels ({band, positive, negative} for bands 1..), sum_c2,
-// integral_h2, timings_s, eigen_solver (slices, operator_applies, restarts;
+// integral_h2, timings_s, eigen_solver (slices, operator_applies, restarts, second_passes;
 // only with `solver`), memory_estimate_gib; then bands (one object per band:
 // name, lambda_range (band_lambda_range), eigenpairs (band_ranges' pair),
 // wavelength_mm, power, relative_power: the band_* arrays above gathered by

@@ -39,7 +39,10 @@ awk 'BEGIN {
   for (j = 0; j < nlon; j++) print 3, s, 1 + (nlat - 2) * nlon + (j + 1) % nlon, 1 + (nlat - 2) * nlon + j
 }' > sphere.off
 expect_error 1 "did not converge.*info = 1 after [0-9]+ iterations \\(limit 1\\)" -- \
-  "$BIN/spangy" sphere.off --eigenpairs 200 --slice-eigenpairs 40 --max-iterations 1 -q
+  "$BIN/spangy" sphere.off --eigenpairs 200 --slice-eigenpairs 40 --lanczos arpack --max-iterations 1 -q
+expect_error 1 "did not converge: the unrestarted Lanczos converged only [0-9]+ of [0-9]+ eigenpairs in 60 steps.*--max-steps" -- \
+  "$BIN/spangy" sphere.off --eigenpairs 200 --slice-eigenpairs 40 --max-steps 60 -q
+expect_error 2 "lanczos" -- "$BIN/spangy" sphere.off --eigenpairs 20 --lanczos lapack -q
 # Curvature from a file with the wrong array name.
 expect_error 1 "array 'nope'" -- "$BIN/spangy" sphere.off --eigenpairs 10 --curvature sphere.off --curvature-array nope -q
 echo ok

@@ -337,6 +337,7 @@ TEST(EigenSolve, NonConvergenceIsAClearError) {
   SparseMatrixd L, B;
   laplace_beltrami(m.points, m.cells, L, B);
   EigenSolveOptions o;
+  o.method = LanczosMethod::arpack;
   o.max_iterations = 1;
   o.slice_eigenpairs = 40;
   try {
@@ -347,6 +348,76 @@ TEST(EigenSolve, NonConvergenceIsAClearError) {
     EXPECT_NE(s.find("did not converge"), std::string::npos) << s;
     EXPECT_NE(s.find("info = 1"), std::string::npos) << s;
     EXPECT_NE(s.find("iterations"), std::string::npos) << s;
+  }
+}
+
+TEST(EigenSolve, UnrestartedNonConvergenceIsAClearError) {
+  Mesh m = generic_surface(3);
+  SparseMatrixd L, B;
+  laplace_beltrami(m.points, m.cells, L, B);
+  EigenSolveOptions o;
+  o.max_steps = 50;  // 40 eigenpairs per slice need about 90 vectors
+  o.slice_eigenpairs = 40;
+  try {
+    eigen_solve(L, B, 300, o);
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    std::string s = e.what();
+    EXPECT_NE(s.find("did not converge"), std::string::npos) << s;
+    EXPECT_NE(s.find("in 50 steps (limit 50)"), std::string::npos) << s;
+    EXPECT_NE(s.find("sigma = "), std::string::npos) << s;
+  }
+}
+
+// Our unrestarted Lanczos against ARPACK's (independent code: implicit
+// restarts, its own Gram-Schmidt), sliced and plain, on a surface without
+// symmetry: the same eigenvalues and eigenvectors.
+TEST(EigenSolve, UnrestartedLanczosMatchesArpack) {
+  Mesh m = generic_surface(3);
+  SparseMatrixd L, B;
+  laplace_beltrami(m.points, m.cells, L, B);
+  for (bool slicing : {true, false}) {
+    EigenSolveOptions own, ref;
+    own.slicing = ref.slicing = slicing;
+    own.slice_eigenpairs = ref.slice_eigenpairs = 30;
+    ref.method = LanczosMethod::arpack;
+    const int N = 250;
+    EigenPairs a = eigen_solve(L, B, N, own), b = eigen_solve(L, B, N, ref);
+    EXPECT_EQ(a.stats.restarts, 0);
+    EXPECT_GT(b.stats.restarts, 0);
+    for (int i = 1; i < N; ++i)
+      EXPECT_NEAR(a.values[i], b.values[i], 1e-10 * b.values[i]) << i << " slicing " << slicing;
+    Eigen::MatrixXd G = a.vectors.transpose() * (B * b.vectors);
+    for (int i = 0; i < N; ++i) EXPECT_NEAR(std::abs(G(i, i)), 1.0, 1e-8) << i;
+    Eigen::MatrixXd Ga = a.vectors.transpose() * (B * a.vectors);
+    EXPECT_LT((Ga - Eigen::MatrixXd::Identity(N, N)).cwiseAbs().maxCoeff(), 1e-10);
+  }
+}
+
+// Repeated eigenvalues: on an icosphere the sphere's 2l+1 copies split only
+// into the icosahedral group's multiplets (up to 5 equal eigenvalues), which
+// a single-vector Krylov space meets once in exact arithmetic. Every copy
+// must be found, as ARPACK finds them.
+TEST(EigenSolve, UnrestartedLanczosFindsRepeatedEigenvalues) {
+  Mesh m = icosphere(3);
+  SparseMatrixd L, B;
+  laplace_beltrami(m.points, m.cells, L, B);
+  for (int slice : {0, 25}) {
+    EigenSolveOptions own, ref;
+    own.slice_eigenpairs = ref.slice_eigenpairs = slice;
+    own.slicing = ref.slicing = slice > 0;
+    ref.method = LanczosMethod::arpack;
+    const int N = 100;
+    EigenPairs a = eigen_solve(L, B, N, own), b = eigen_solve(L, B, N, ref);
+    int repeats = 0;
+    for (int i = 1; i < N; ++i) {
+      EXPECT_NEAR(a.values[i], b.values[i], 1e-10 * b.values[i]) << i << " slice " << slice;
+      if (b.values[i] - b.values[i - 1] < 1e-9 * b.values[i]) ++repeats;
+    }
+    EXPECT_GT(repeats, 40);  // the test means something only with many copies
+    // Same eigenspaces: a's vectors lie in b's span of the first N.
+    Eigen::MatrixXd G = b.vectors.transpose() * (B * a.vectors);
+    for (int i = 0; i + 10 < N; ++i) EXPECT_NEAR(G.col(i).norm(), 1.0, 1e-8) << i;
   }
 }
 

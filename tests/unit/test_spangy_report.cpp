@@ -99,7 +99,8 @@ TEST(SpangyReport, GaSolverEmptyBandAndZeroPowers) {
   EXPECT_EQ(j["GA"], 30.5);
   EXPECT_EQ(j["band_wavelength_mm"][2].dump(), "[null,null]");
   EXPECT_EQ(j["relative_power"].dump(), "[null,null,null]");  // bands 1.. sum to 0
-  EXPECT_EQ(j["eigen_solver"].dump(), "{\"slices\":2,\"operator_applies\":99,\"restarts\":3}");
+  EXPECT_EQ(j["eigen_solver"].dump(),
+            "{\"slices\":2,\"operator_applies\":99,\"restarts\":3,\"second_passes\":0}");
   // eigen_solver sits between timings_s and memory_estimate_gib.
   auto it = j.find("eigen_solver");
   ASSERT_NE(it, j.end());
