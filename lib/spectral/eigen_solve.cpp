@@ -435,6 +435,16 @@ void cluster_fix(const SparseMatrixd& L, const SparseMatrixd& B, Eigen::VectorXd
 
 }  // namespace
 
+int planned_slices(int n, int N, int slice_eigenpairs, bool slicing) {
+  // Eigenpairs per run: the re-orthogonalisation grows as n m^2 per run,
+  // the per-run overhead (factorisation, overlap) as n; small meshes favour
+  // short runs.
+  const int m = slice_eigenpairs > 0 ? slice_eigenpairs : (n < 8000 ? 40 : 100);
+  if (!slicing || N <= 3 * m / 2) return 1;
+  const int K = (N + m - 1) / m;
+  return K + K % 2;
+}
+
 EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
                        const EigenSolveOptions& opt) {
   const int n = static_cast<int>(L.rows());
@@ -467,11 +477,8 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
   const SparseMatrixd pattern = L + B;
   const SparseLDLTAnalysis analysis(pattern);
 
-  // Eigenpairs per run: ARPACK's re-orthogonalisation grows as n ncv^2 per
-  // run, the per-run overhead (factorisation, overlap) as n; small meshes
-  // favour short runs. Depends on n only, so results never depend on timing.
-  int m = opt.slice_eigenpairs > 0 ? opt.slice_eigenpairs : (n < 8000 ? 40 : 100);
-  const bool slice = opt.slicing && N > 3 * m / 2;
+  const int K = planned_slices(n, N, opt.slice_eigenpairs, opt.slicing);
+  const bool slice = K > 1;
 
   std::vector<Factor> factors;
   std::vector<RunSpec> runs;
@@ -482,7 +489,6 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
     int ncv = std::min(n, std::max(2 * N + 1, N + 20));
     runs.push_back({&factors[0], N, ncv, {}, {}, {}});
   } else {
-    const int K = (N + m - 1) / m;
     const double spacing = double(N) / K;
     std::vector<double> target(K), sigma(K);
     for (int k = 0; k < K; ++k) {

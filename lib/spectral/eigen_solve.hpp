@@ -71,6 +71,15 @@ struct EigenPairs {
   EigenSolveStats stats;
 };
 
+// Lanczos runs eigen_solve plans for N eigenpairs of a #V = n surface: one
+// without slicing (or N <= 1.5 m), otherwise ceil(N / m) rounded up to an
+// even count, m = slice_eigenpairs, or 40 below 8000 vertices and 100 above
+// when it is 0. Even, because the runs take about the same time and two
+// workers (spangy's default --threads on two cores) then finish together:
+// 15 runs would leave one worker idle for the last (lh.gii, N = 1500). The
+// count depends on n and N only, so results never depend on the workers.
+int planned_slices(int n, int N, int slice_eigenpairs, bool slicing = true);
+
 // Inputs: L, B  #V by #V symmetric (see laplace_beltrami.hpp); N < #V.
 // Throws Error on a failed factorisation or when ARPACK does not converge
 // (naming the shift, ARPACK's info code and the iterations taken).

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "spectral/eigen_solve.hpp"
 #include "spectral/sparse_ldlt.hpp"
 
 namespace foldkit {
@@ -36,12 +37,13 @@ SpangyMemory spangy_memory(const SpangyMemoryInput& in) {
     m.total = m.matrices + m.eigenvectors;
     return m;
   }
-  // Slicing as eigen_solve plans it (eigen_solve.cpp: m, K, nev per run).
-  const int slice = in.slice_eigenpairs > 0 ? in.slice_eigenpairs : (in.vertices < 8000 ? 40 : 100);
-  const bool sliced = in.eigenpairs > 3 * slice / 2;
+  // Slicing as eigen_solve plans it (eigen_solve.hpp planned_slices; nev
+  // per run as eigen_solve.cpp sets it).
+  const int slices =
+      planned_slices(static_cast<int>(in.vertices), in.eigenpairs, in.slice_eigenpairs);
   double nev, ncv;
-  if (sliced) {
-    m.slices = (in.eigenpairs + slice - 1) / slice;
+  if (slices > 1) {
+    m.slices = slices;
     // Each run asks for its share plus overlaps (6 on each side), padded by
     // Weyl's-law misfit: 1.2 to 1.46 times the share measured on icospheres
     // and lh.gii.

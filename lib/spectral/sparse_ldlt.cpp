@@ -1,4 +1,5 @@
 #include "spectral/sparse_ldlt.hpp"
+#include "spectral/supernodal_solve.hpp"
 
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -140,15 +141,17 @@ struct SparseLDLT::Impl {
   cholmod_common common;
   SparseMatrixd lower;
   cholmod_factor* factor = nullptr;
-  mutable cholmod_dense *X = nullptr, *Y = nullptr, *E = nullptr;
+  // The factor by supernodes, for the solves (spectral/supernodal_solve.hpp:
+  // 1.5x faster than CHOLMOD's simplicial solves on lh.gii); CHOLMOD's copy
+  // is freed once the inertia is read.
+  SupernodalSolve blocked;
+  std::vector<int> perm;                 // row k of P A P^T is row perm[k] of A
+  mutable std::vector<double> permuted;  // n, solve scratch
   Impl() {
     start_common(common, CHOLMOD_AMD);
   }
   ~Impl() {
     if (factor) cholmod_free_factor(&factor, &common);
-    if (X) cholmod_free_dense(&X, &common);
-    if (Y) cholmod_free_dense(&Y, &common);
-    if (E) cholmod_free_dense(&E, &common);
     cholmod_finish(&common);
   }
 #endif
@@ -205,6 +208,12 @@ bool SparseLDLT::factor(const SparseMatrixd& A, const SparseLDLTAnalysis& analys
   const int* fp = static_cast<const int*>(m.factor->p);
   const double* x = static_cast<const double*>(m.factor->x);
   for (int j = 0; j < m.n; ++j) pivot(x[fp[j]]);
+  m.blocked = SupernodalSolve(m.n, fp, static_cast<const int*>(m.factor->i),
+                              static_cast<const int*>(m.factor->nz), x);
+  const int* perm = static_cast<const int*>(m.factor->Perm);
+  m.perm.assign(perm, perm + m.n);
+  m.permuted.resize(static_cast<std::size_t>(m.n));
+  cholmod_free_factor(&m.factor, &m.common);
 #else
   m.eig = std::make_unique<EigenLDLT>();
   m.eig->compute(A);
@@ -243,20 +252,11 @@ int SparseLDLT::negative_pivots() const {
 void SparseLDLT::solve(const double* b, double* x) const {
   const Impl& m = *impl_;
 #if FOLDKIT_CHOLMOD
-  cholmod_dense Bd;
-  Bd.nrow = static_cast<std::size_t>(m.n);
-  Bd.ncol = 1;
-  Bd.nzmax = Bd.nrow;
-  Bd.d = Bd.nrow;
-  Bd.x = const_cast<double*>(b);
-  Bd.z = nullptr;
-  Bd.xtype = CHOLMOD_REAL;
-  Bd.dtype = CHOLMOD_DOUBLE;
-  auto& common = const_cast<cholmod_common&>(m.common);
-  if (!cholmod_solve2(CHOLMOD_A, m.factor, &Bd, nullptr, &m.X, nullptr, &m.Y, &m.E, &common))
-    throw Error("CHOLMOD solve failed (status " + std::to_string(common.status) + ")");
-  const double* r = static_cast<const double*>(m.X->x);
-  std::copy(r, r + m.n, x);
+  // L D L^T = P A P^T: solve in the factor's order, (P b)_k = b_perm[k].
+  double* y = m.permuted.data();
+  for (int k = 0; k < m.n; ++k) y[k] = b[m.perm[static_cast<std::size_t>(k)]];
+  m.blocked.solve(y, y);
+  for (int k = 0; k < m.n; ++k) x[m.perm[static_cast<std::size_t>(k)]] = y[k];
 #else
   Eigen::Map<const Eigen::VectorXd> bv(b, m.n);
   Eigen::Map<Eigen::VectorXd> xv(x, m.n);

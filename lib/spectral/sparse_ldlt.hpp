@@ -3,8 +3,10 @@
 // eigen-solves.
 //
 // Backend: CHOLMOD's simplicial LDL^T when built with -DFOLDKIT_CHOLMOD=1
-// and linked with -lcholmod (its triangular solves run about twice as fast as
-// Eigen's on surface Laplacians), otherwise Eigen's SimplicialLDLT (AMD).
+// and linked with -lcholmod, solved by supernodes (spectral/
+// supernodal_solve.hpp: 1.5x faster than CHOLMOD's own simplicial solves on
+// lh.gii, which ran about twice as fast as Eigen's), otherwise Eigen's
+// SimplicialLDLT (AMD).
 //
 // Ordering (CHOLMOD): METIS nested dissection where CHOLMOD has it, AMD
 // otherwise. On the 41k-vertex lh.gii cortex METIS leaves 30% fewer factor

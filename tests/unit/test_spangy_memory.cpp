@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "spectral/eigen_solve.hpp"
 #include "spectral/spangy_memory.hpp"
 
 using namespace foldkit;
@@ -57,6 +58,18 @@ TEST(LdltFactorNonzeros, ClosedForms) {
   EXPECT_EQ(ldlt_factor_nonzeros(from_pattern(12, blocks)), 7 * 8 / 2 + 5 * 6 / 2);
 }
 
+// The slice plan the estimate shares with eigen_solve: ceil(N / m) made
+// even, m = 100 above 8000 vertices, 40 below; one run for N <= 1.5 m.
+TEST(SpangyMemory, PlannedSlices) {
+  EXPECT_EQ(planned_slices(40962, 1500, 0), 16);
+  EXPECT_EQ(planned_slices(40962, 1400, 0), 14);
+  EXPECT_EQ(planned_slices(40962, 150, 0), 1);
+  EXPECT_EQ(planned_slices(40962, 151, 0), 2);
+  EXPECT_EQ(planned_slices(5000, 100, 0), 4);  // 3 runs of 40, made even
+  EXPECT_EQ(planned_slices(5000, 1500, 30), 50);
+  EXPECT_EQ(planned_slices(40962, 1500, 0, false), 1);
+}
+
 TEST(SpangyMemory, Structure) {
   SpangyMemoryInput in;
   in.vertices = 40962;
@@ -66,7 +79,7 @@ TEST(SpangyMemory, Structure) {
   in.workers = 1;
   const SpangyMemory one = spangy_memory(in);
   EXPECT_DOUBLE_EQ(one.eigenvectors, 8.0 * 1500 * 40962);
-  EXPECT_EQ(one.slices, 15);  // 100 eigenpairs a slice above 8000 vertices
+  EXPECT_EQ(one.slices, 16);  // 100 eigenpairs a slice above 8000 vertices, 15 made even
   // The results block holds every eigenvector at least once.
   EXPECT_GE(one.results, one.eigenvectors);
   EXPECT_LE(one.results, 1.5 * one.eigenvectors);
@@ -76,7 +89,7 @@ TEST(SpangyMemory, Structure) {
   const SpangyMemory four = spangy_memory(in);
   EXPECT_DOUBLE_EQ(four.lanczos, 4 * one.lanczos);
   in.workers = 100;
-  EXPECT_DOUBLE_EQ(spangy_memory(in).lanczos, 15 * one.lanczos);
+  EXPECT_DOUBLE_EQ(spangy_memory(in).lanczos, 16 * one.lanczos);
   // Eigenpairs from a file: the matrices and the eigenvectors only.
   in.solve = false;
   const SpangyMemory file = spangy_memory(in);

@@ -1,6 +1,8 @@
 // spectral/sparse_ldlt: one symbolic analysis shared by factorisations of
 // matrices with the same pattern (L - sigma B for every shift), against
 // solutions and inertias known by construction.
+// GCC 12 false positive inside Eigen AVX-512 kernels.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <gtest/gtest.h>
 
 #include <string>
