@@ -1,4 +1,4 @@
-// Unrestarted shift-invert Lanczos (docs/design.md section 5, "Own
+// Unrestarted shift-invert Lanczos (docs/design.md section 5.5, "Own
 // Lanczos"): the nev eigenpairs of L phi = lambda B phi nearest a shift
 // sigma, from the operator OP = (L - sigma B)^-1 B, which is self-adjoint in
 // the B inner product. Its eigenvalues theta = 1 / (lambda - sigma); the

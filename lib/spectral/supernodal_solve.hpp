@@ -1,5 +1,5 @@
 // Triangular solves with a simplicial LDL^T factor, by supernodes (docs/
-// design.md section 5, "Blocked solves").
+// design.md section 5.5, "Blocked solves").
 //
 // CHOLMOD factors the shifted matrices L - sigma B in simplicial form (its
 // supernodal factorisation is LL^T only, and the shifts are indefinite),
