@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "mesh/boundary.hpp"
+#include "mesh/icosphere.hpp"
 
 namespace foldkit {
 
@@ -158,6 +159,18 @@ Mesh test_tet_box(int nx, int ny, int nz, const Eigen::Vector3d& lo, const Eigen
   m.cells.resize(static_cast<Eigen::Index>(tets.size()), 4);
   for (std::size_t r = 0; r < tets.size(); ++r)
     for (int q = 0; q < 4; ++q) m.cells(static_cast<Eigen::Index>(r), q) = tets[r][q];
+  return m;
+}
+
+Mesh test_generic_surface(int subdivisions) {
+  Mesh m = icosphere(subdivisions);
+  for (Eigen::Index i = 0; i < m.points.rows(); ++i) {
+    Eigen::Vector3d p = m.points.row(i);
+    double r = 1 + 0.1 * std::sin(3 * p.x() + 1) * std::cos(2 * p.y()) + 0.05 * p.z();
+    m.points(i, 0) = 1.3 * r * p.x();
+    m.points(i, 1) = 0.9 * r * p.y();
+    m.points(i, 2) = 0.8 * r * p.z();
+  }
   return m;
 }
 

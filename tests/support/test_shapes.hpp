@@ -27,6 +27,11 @@ Mesh test_radial_surface(const Mesh& unit_sphere,
 // semi-axes.
 Mesh test_scaled(const Mesh& m, double a, double b, double c);
 
+// An icosphere (mesh/icosphere.hpp) of `subdivisions` made an ellipsoid
+// (semi-axes 1.3, 0.9, 0.8) with a smooth bump: a closed surface without
+// symmetry, so its Laplace-Beltrami eigenvalues are simple (spectral tests).
+Mesh test_generic_surface(int subdivisions);
+
 // Tetrahedral box [x0, x1] x [y0, y1] x [z0, z1] of nx x ny x nz cubes, each
 // split into 6 positive tets (Kuhn), so the boundary is conforming.
 Mesh test_tet_box(int nx, int ny, int nz, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);

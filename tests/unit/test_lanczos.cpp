@@ -15,23 +15,11 @@
 #include "spectral/lanczos.hpp"
 #include "spectral/laplace_beltrami.hpp"
 #include "spectral/sparse_ldlt.hpp"
+#include "support/test_shapes.hpp"
 
 using namespace foldkit;
 
 namespace {
-
-// An ellipsoid with a smooth bump: no symmetry, no repeated eigenvalues.
-Mesh generic_surface(int subdivisions) {
-  Mesh m = icosphere(subdivisions);
-  for (Eigen::Index i = 0; i < m.points.rows(); ++i) {
-    Eigen::Vector3d p = m.points.row(i);
-    double r = 1 + 0.1 * std::sin(3 * p.x() + 1) * std::cos(2 * p.y()) + 0.05 * p.z();
-    m.points(i, 0) = 1.3 * r * p.x();
-    m.points(i, 1) = 0.9 * r * p.y();
-    m.points(i, 2) = 0.8 * r * p.z();
-  }
-  return m;
-}
 
 struct Problem {
   SparseMatrixd L, B;
@@ -99,7 +87,7 @@ void expect_eigenpairs(const Problem& pr, const Outcome& r, double sigma) {
 // A shift inside the spectrum (L - sigma B indefinite): the eigenvalues on
 // both sides of it, as the spectrum slices ask.
 TEST(Lanczos, EigenpairsNearAShiftInsideTheSpectrum) {
-  const Problem pr(generic_surface(2));  // 162 vertices
+  const Problem pr(test_generic_surface(2));  // 162 vertices
   const double sigma = 0.5 * (pr.values[40] + pr.values[41]);
   Eigen::VectorXd start = Eigen::VectorXd::Ones(pr.L.rows());
   start[3] = 2;  // not B-orthogonal to any eigenvector in practice
@@ -149,7 +137,7 @@ TEST(Lanczos, BreakdownContinuesWithAFreshVector) {
 
 // Too few steps allowed: false, and the counters say how far it got.
 TEST(Lanczos, StepLimitReportsFailure) {
-  const Problem pr(generic_surface(2));
+  const Problem pr(test_generic_surface(2));
   const Eigen::VectorXd start = Eigen::VectorXd::Ones(pr.L.rows());
   const Outcome r = run(pr, 0.5 * (pr.values[40] + pr.values[41]), 20, start, 24);
   EXPECT_FALSE(r.ok);

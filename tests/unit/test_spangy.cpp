@@ -21,6 +21,7 @@
 #include "spectral/laplace_beltrami.hpp"
 #include "spectral/mean_curvature.hpp"
 #include "spectral/spectrum_bands.hpp"
+#include "support/test_shapes.hpp"
 
 using namespace foldkit;
 
@@ -59,19 +60,6 @@ Mesh bumpy_sphere(int subdivisions, int l, double eps) {
     }
     const double P = l == 0 ? 1 : p1;
     m.points.row(i) = (1 + eps * P) * p.transpose();
-  }
-  return m;
-}
-
-// A generic (symmetry-free) closed surface: ellipsoid with a smooth bump.
-Mesh generic_surface(int subdivisions) {
-  Mesh m = icosphere(subdivisions);
-  for (Eigen::Index i = 0; i < m.points.rows(); ++i) {
-    Eigen::Vector3d p = m.points.row(i);
-    double r = 1 + 0.1 * std::sin(3 * p.x() + 1) * std::cos(2 * p.y()) + 0.05 * p.z();
-    m.points(i, 0) = 1.3 * r * p.x();
-    m.points(i, 1) = 0.9 * r * p.y();
-    m.points(i, 2) = 0.8 * r * p.z();
   }
   return m;
 }
@@ -125,7 +113,7 @@ TEST(MeanCurvature, EllipsoidPoles) {
 }
 
 TEST(MeanCurvature, ConvexSurfaceIsPositive) {
-  Mesh m = generic_surface(4);
+  Mesh m = test_generic_surface(4);
   Eigen::VectorXd H = mean_curvature(m.points, m.cells);
   EXPECT_GT(H.minCoeff(), 0.0);  // this ellipsoid is convex enough
 }
@@ -157,7 +145,7 @@ TEST(Spangy, SphereRadius2Reference) {
 }
 
 TEST(Spangy, EigenvectorsBOrthonormalWithSlicing) {
-  Mesh m = generic_surface(3);
+  Mesh m = test_generic_surface(3);
   SparseMatrixd L, B;
   laplace_beltrami(m.points, m.cells, L, B);
   EigenSolveOptions o;
@@ -171,7 +159,7 @@ TEST(Spangy, EigenvectorsBOrthonormalWithSlicing) {
 }
 
 TEST(Spangy, SlicingMatchesOnePlainRun) {
-  Mesh m = generic_surface(3);
+  Mesh m = test_generic_surface(3);
   SparseMatrixd L, B;
   laplace_beltrami(m.points, m.cells, L, B);
   EigenSolveOptions plain;
@@ -189,7 +177,7 @@ TEST(Spangy, SlicingMatchesOnePlainRun) {
 }
 
 TEST(Spangy, SameBytesForAnyWorkerCount) {
-  Mesh m = generic_surface(3);
+  Mesh m = test_generic_surface(3);
   SparseMatrixd L, B;
   laplace_beltrami(m.points, m.cells, L, B);
   EigenSolveOptions o1, o2;
@@ -201,7 +189,7 @@ TEST(Spangy, SameBytesForAnyWorkerCount) {
 }
 
 TEST(Spangy, PowersInvariantUnderRigidMotionAndScaling) {
-  Mesh m = generic_surface(3);
+  Mesh m = test_generic_surface(3);
   Result a = analyse(m, 150);
   Mesh t = m;
   const Eigen::Matrix3d Rot =
@@ -332,48 +320,49 @@ TEST(EigenpairsFile, RoundTripAndMismatch) {
   std::remove(path.c_str());
 }
 
-TEST(EigenSolve, NonConvergenceIsAClearError) {
-  Mesh m = generic_surface(3);
+namespace {
+
+// The message of the Error eigen_solve throws for 300 eigenpairs of the
+// generic surface in slices of 40 with options o; empty if it throws none.
+std::string non_convergence_message(EigenSolveOptions o) {
+  Mesh m = test_generic_surface(3);
   SparseMatrixd L, B;
   laplace_beltrami(m.points, m.cells, L, B);
+  o.slice_eigenpairs = 40;
+  try {
+    eigen_solve(L, B, 300, o);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(EigenSolve, NonConvergenceIsAClearError) {
   EigenSolveOptions o;
   o.method = LanczosMethod::arpack;
   o.max_iterations = 1;
-  o.slice_eigenpairs = 40;
-  try {
-    eigen_solve(L, B, 300, o);
-    FAIL() << "expected an Error";
-  } catch (const Error& e) {
-    std::string s = e.what();
-    EXPECT_NE(s.find("did not converge"), std::string::npos) << s;
-    EXPECT_NE(s.find("info = 1"), std::string::npos) << s;
-    EXPECT_NE(s.find("iterations"), std::string::npos) << s;
-  }
+  const std::string s = non_convergence_message(o);
+  EXPECT_NE(s.find("did not converge"), std::string::npos) << s;
+  EXPECT_NE(s.find("info = 1"), std::string::npos) << s;
+  EXPECT_NE(s.find("iterations"), std::string::npos) << s;
 }
 
 TEST(EigenSolve, UnrestartedNonConvergenceIsAClearError) {
-  Mesh m = generic_surface(3);
-  SparseMatrixd L, B;
-  laplace_beltrami(m.points, m.cells, L, B);
   EigenSolveOptions o;
   o.max_steps = 50;  // 40 eigenpairs per slice need about 90 vectors
-  o.slice_eigenpairs = 40;
-  try {
-    eigen_solve(L, B, 300, o);
-    FAIL() << "expected an Error";
-  } catch (const Error& e) {
-    std::string s = e.what();
-    EXPECT_NE(s.find("did not converge"), std::string::npos) << s;
-    EXPECT_NE(s.find("in 50 steps (limit 50)"), std::string::npos) << s;
-    EXPECT_NE(s.find("sigma = "), std::string::npos) << s;
-  }
+  const std::string s = non_convergence_message(o);
+  EXPECT_NE(s.find("did not converge"), std::string::npos) << s;
+  EXPECT_NE(s.find("in 50 steps (limit 50)"), std::string::npos) << s;
+  EXPECT_NE(s.find("sigma = "), std::string::npos) << s;
 }
 
 // Our unrestarted Lanczos against ARPACK's (independent code: implicit
 // restarts, its own Gram-Schmidt), sliced and plain, on a surface without
 // symmetry: the same eigenvalues and eigenvectors.
 TEST(EigenSolve, UnrestartedLanczosMatchesArpack) {
-  Mesh m = generic_surface(3);
+  Mesh m = test_generic_surface(3);
   SparseMatrixd L, B;
   laplace_beltrami(m.points, m.cells, L, B);
   for (bool slicing : {true, false}) {
