@@ -185,13 +185,17 @@ EigenPairs eigenpairs(const SparseMatrixd& L, const SparseMatrixd& B, int n, std
     return e;
   }
   // Three eigenpairs first (one factorisation, a short Lanczos run).
-  const EigenPairs low =
-      with_context(src + ": pinch check", [&] { return eigen_solve(L, B, std::min(3, n - 1)); });
+  EigenSolveOptions pinch;  // the user's method and limits, one run
+  pinch.method = opt.lanczos == "arpack" ? LanczosMethod::arpack : LanczosMethod::unrestarted;
+  pinch.max_iterations = opt.max_iterations;
+  pinch.max_steps = opt.max_steps;
+  const EigenPairs low = with_context(src + ": pinch check",
+                                      [&] { return eigen_solve(L, B, std::min(3, n - 1), pinch); });
   if (low.values.size() >= 3) check_pinch(low.values[1], low.values[2], area, src, "");
   if (opt.band6) choose_band6(L, B, low, n, area, src, mem);
   const int N = opt.eigenpairs;
   EigenSolveOptions o;
-  o.method = opt.lanczos == "arpack" ? LanczosMethod::arpack : LanczosMethod::unrestarted;
+  o.method = pinch.method;
   o.max_iterations = opt.max_iterations;
   o.max_steps = opt.max_steps;
   o.slice_eigenpairs = opt.slice;

@@ -285,23 +285,30 @@ struct RunSpec {
   RunOutcome outcome;
 };
 
-[[noreturn]] void throw_run_failure(const RunSpec& r, int maxit, int max_steps) {
+[[noreturn]] void throw_run_failure(const RunSpec& r, int maxit, int max_steps, int n,
+                                    LanczosMethod method) {
   const RunOutcome& s = r.outcome;
   std::ostringstream m;
+  if (s.stage == 4 || (s.stage == 0 && !s.done)) {
+    m << "eigen-solve: the Lanczos run at shift sigma = " << num(r.factor->sigma) << " ("
+      << (method == LanczosMethod::arpack ? "ARPACK" : "unrestarted") << ", " << r.nev
+      << " eigenpairs) failed in its worker process";
+    throw Error(m.str());
+  }
   if (s.stage == 5) {
+    // The limit lanczos_shift_invert applies: at least nev + 1, at most #V.
+    const int limit = std::min(n, std::max(step_limit(r.nev, max_steps), r.nev + 1));
     m << "eigen-solve did not converge: the unrestarted Lanczos converged only " << s.nconv
-      << " of " << r.nev << " eigenpairs in " << s.iterations << " steps (limit "
-      << step_limit(r.nev, max_steps) << "), shift sigma = " << num(r.factor->sigma)
-      << "; raise --max-steps";
+      << " of " << r.nev << " eigenpairs in " << s.iterations << " steps (limit " << limit
+      << "), shift sigma = " << num(r.factor->sigma);
+    if (limit < n) m << "; raise --max-steps";
     throw Error(m.str());
   }
   m << "eigen-solve did not converge: ARPACK ";
   if (s.stage == 1)
     m << "dsaupd info = " << s.info;
-  else if (s.stage == 3)
-    m << "converged only " << s.nconv << " of " << r.nev << " Ritz values";
   else
-    m << "worker failed";
+    m << "converged only " << s.nconv << " of " << r.nev << " Ritz values";
   m << " after " << s.iterations << " iterations (limit " << maxit << "), " << s.nconv << " of "
     << r.nev << " eigenpairs converged, shift sigma = " << num(r.factor->sigma)
     << ", ncv = " << r.ncv;
@@ -371,7 +378,73 @@ void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& L, const Spar
                        status[k].solve_cpu, status[k].arpack_cpu, status[k].ritz_cpu};
   for (int k = 0; k < nr; ++k)
     if (runs[k].outcome.stage != 0 || !runs[k].outcome.done)
-      throw_run_failure(runs[k], maxit, opt.max_steps);
+      throw_run_failure(runs[k], maxit, opt.max_steps, n, opt.method);
+}
+
+// Inertia check of one run: the eigenvalues strictly inside the range of
+// those it found (shrunk by 1e-8 (|lambda| + unit) at each end, so that
+// equal eigenvalues at an end may be any of their copies) must all be among
+// them. A single Krylov space meets each distinct eigenvalue once in exact
+// arithmetic, so a copy of a repeated one can be missing (icospheres: 4 to
+// 9 of every N below 60 unsliced before this check). Missing ones are the
+// eigenvalues nearest the run's shift outside the span of those found: a
+// Lanczos run deflated by them finds them, and they join the run (nev
+// grows). Returns whether any were added; throws when the deflated run
+// fails.
+bool complete_run(const SparseMatrixd& L, const SparseMatrixd& B, const SparseLDLTAnalysis& an,
+                  double unit, double tol, const EigenSolveOptions& opt, RunSpec& r,
+                  long& applies) {
+  const int n = static_cast<int>(L.rows());
+  const auto [mn, mx] = std::minmax_element(r.values.begin(), r.values.end());
+  const double lo = *mn + 1e-8 * (std::abs(*mn) + unit), hi = *mx - 1e-8 * (std::abs(*mx) + unit);
+  if (!(lo < hi)) return false;
+  const Factor flo = factor_near(L, B, an, lo, unit), fhi = factor_near(L, B, an, hi, -unit);
+  int inside = 0;
+  for (double v : r.values) inside += v >= flo.sigma && v < fhi.sigma;
+  const int missing = fhi.below - flo.below - inside;
+  if (missing <= 0) return false;
+  if (r.nev + missing >= n - 1)
+    throw Error("eigen-solve: " + std::to_string(missing) + " eigenvalues between " +
+                num(flo.sigma) + " and " + num(fhi.sigma) + " were missed");
+  const Factor& f = *r.factor;
+  ShiftInvertProblem p;
+  p.L = &L;
+  p.B = &B;
+  p.sigma = f.sigma;
+  p.solve = [&f](const double* x, double* y) { f.ldlt->solve(x, y); };
+  Eigen::VectorXd start(n), values(missing);
+  starting_vector(start.data(), n);
+  for (int i = 0; i < n; i += 3) start[i] = -start[i];  // not the first run's vector
+  Eigen::MatrixXd vectors(n, missing);
+  LanczosCounters c;
+  const Eigen::MatrixXd found = r.vectors;
+  if (!lanczos_shift_invert(p, start.data(), missing,
+                            std::min(n, step_limit(missing, opt.max_steps)), tol, values.data(),
+                            vectors.data(), c, nullptr, &found))
+    throw Error("eigen-solve: a deflated Lanczos run for " + std::to_string(missing) +
+                " missed eigenvalues near sigma = " + num(f.sigma) + " did not converge (" +
+                std::to_string(c.converged) + " in " + std::to_string(c.steps) + " steps)");
+  applies += c.applies;
+  // The union, ascending.
+  std::vector<std::pair<double, int>> all;
+  for (int i = 0; i < r.nev; ++i) all.emplace_back(r.values[static_cast<std::size_t>(i)], i);
+  for (int i = 0; i < missing; ++i) all.emplace_back(values[i], r.nev + i);
+  std::stable_sort(all.begin(), all.end());
+  const int total = r.nev + missing;
+  std::vector<double> v(static_cast<std::size_t>(total));
+  Eigen::MatrixXd V(n, total);
+  for (int k = 0; k < total; ++k) {
+    const auto [value, i] = all[static_cast<std::size_t>(k)];
+    v[static_cast<std::size_t>(k)] = value;
+    if (i < r.nev)
+      V.col(k) = found.col(i);
+    else
+      V.col(k) = vectors.col(i - r.nev);
+  }
+  r.values = std::move(v);
+  r.vectors = std::move(V);
+  r.nev = total;
+  return true;
 }
 
 // Piecewise-linear counting function through inertia points (sigma, count).
@@ -566,11 +639,20 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
   out.vectors.resize(n, N);
   if (!slice) {
     execute_runs(runs, L, B, maxit, tol, 1, opt, applies, total);
-    for (int i = 0; i < N; ++i) out.values[i] = runs[0].values[i];
+    // No other run checks this one: count by inertia, and find what a
+    // single Krylov space missed (copies of repeated eigenvalues).
+    for (int round = 0; round < 4; ++round)
+      if (!complete_run(L, B, analysis, lambda_unit, tol, opt, runs[0], applies)) break;
+    for (int i = 0; i < N; ++i) out.values[i] = runs[0].values[static_cast<std::size_t>(i)];
     out.vectors = runs[0].vectors.leftCols(N);
   } else {
+    bool repaired = false;
+    int repairs = 0;
     for (int attempt = 0;; ++attempt) {
-      execute_runs(runs, L, B, maxit, tol, opt.workers, opt, applies, total);
+      // Slices: inertia gives every run's first index and adjacent runs must
+      // agree on their overlap, which catches a missed copy.
+      if (!repaired) execute_runs(runs, L, B, maxit, tol, opt.workers, opt, applies, total);
+      repaired = false;
       // first index covered by each run
       bool again = false;
       const int nk = static_cast<int>(runs.size());
@@ -606,6 +688,29 @@ EigenPairs eigen_solve(const SparseMatrixd& L, const SparseMatrixd& B, int N,
         // Rerun everything (cheap to reason about; rare).
         for (auto& r : runs) total += 1.15 * r.ncv;
         continue;
+      }
+      // A run that missed a copy of a repeated eigenvalue disagrees with a
+      // neighbour on their overlap: both are checked by inertia and
+      // completed (complete_run), then the runs are placed again.
+      int bad = -1;
+      for (int k = 0; k + 1 < nk && bad < 0; ++k)
+        for (int i = std::max(first[k], first[k + 1]); i <= std::min(last[k], last[k + 1]); ++i) {
+          const double va = runs[k].values[static_cast<std::size_t>(i - first[k])],
+                       vb = runs[k + 1].values[static_cast<std::size_t>(i - first[k + 1])];
+          if (std::abs(va - vb) > 1e-7 * std::max(std::abs(va), lambda_unit)) {
+            bad = k;
+            break;
+          }
+        }
+      if (bad >= 0 && repairs < 4) {
+        ++repairs;
+        const bool a = complete_run(L, B, analysis, lambda_unit, tol, opt, runs[bad], applies);
+        const bool b = complete_run(L, B, analysis, lambda_unit, tol, opt, runs[bad + 1], applies);
+        if (a || b) {
+          repaired = true;
+          --attempt;  // not a widening
+          continue;
+        }
       }
       // Boundaries: in each overlap, cut at the largest relative gap.
       std::vector<int> cut(nk + 1);

@@ -68,15 +68,22 @@ void fresh_vector(Eigen::VectorXd& r, std::uint64_t seed) {
 
 }  // namespace
 
-bool lanczos_shift_invert(const ShiftInvertProblem& p, const double* start, int nev, int max_steps,
-                          double tol, double* values, double* vectors, LanczosCounters& c,
-                          std::atomic<long>* applies) {
+namespace {
+
+// One Lanczos run (the header's method) in the
+// B-orthogonal complement of Z (#V x k, B-orthonormal; none when null):
+// every new vector is projected out of Z too, so the run sees OP restricted
+// to the complement.
+bool lanczos_run(const ShiftInvertProblem& p, const double* start, int nev, int max_steps,
+                 double tol, double* values, double* vectors, LanczosCounters& c,
+                 std::atomic<long>* applies, const Eigen::MatrixXd* Z) {
   const SparseMatrixd& B = *p.B;
   const Index n = B.rows();
   const double eps = std::numeric_limits<double>::epsilon();
   const double eps23 = std::pow(eps, 2.0 / 3.0);
   const double tol_r = tol > 0 ? tol : eps;
   const int J = static_cast<int>(std::min<Index>(std::max(max_steps, nev + 1), n));
+  c.limit = J;
   const double t0 = thread_cpu();
   double t_solve = 0;
   auto apply = [&](const Eigen::VectorXd& Bx, Eigen::VectorXd& y) {
@@ -109,6 +116,10 @@ bool lanczos_shift_invert(const ShiftInvertProblem& p, const double* start, int 
       hb.noalias() = Vb.transpose() * Bw;
       w.noalias() -= Vb * hb;
     }
+    if (Z) {
+      const Eigen::VectorXd hz = Z->transpose() * Bw;
+      w.noalias() -= *Z * hz;
+    }
     Bw.noalias() = B * w;
     return std::sqrt(std::max(0.0, w.dot(Bw)));
   };
@@ -119,16 +130,30 @@ bool lanczos_shift_invert(const ShiftInvertProblem& p, const double* start, int 
     Eigen::VectorXd Bs = B * s;
     apply(Bs, w);
     Bw.noalias() = B * w;
+    for (int pass = 0; Z && pass < 2; ++pass) {
+      const Eigen::VectorXd hz = Z->transpose() * Bw;
+      w.noalias() -= *Z * hz;
+      Bw.noalias() = B * w;
+    }
     const double b0 = std::sqrt(w.dot(Bw));
     if (!(b0 > 0) || !std::isfinite(b0)) return false;
     V.col(0) = w / b0;
     Bq = Bw / b0;
   }
-  double anorm = 0;
   int last_check = 0, m = 0;
   bool done = false;
+  bool exhausted = false;
+  // Ritz estimate of column i of S (rows x rows): the last row's beta. A
+  // block that ended in a breakdown is an invariant subspace (its residual
+  // at rounding level), so its Ritz pairs are exact.
+  auto estimate = [&](const Eigen::MatrixXd& S, Eigen::Index i, int rows) {
+    return beta[static_cast<std::size_t>(rows - 1)] * std::abs(S(rows - 1, i));
+  };
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es;
   std::vector<int> wanted;
+  auto converged = [&](double bound, double theta) {
+    return bound <= tol_r * std::max(eps23, std::abs(theta));
+  };
   for (int j = 0; j < J && !done; ++j) {
     auto qj = V.col(j);
     apply(Bq, w);  // w = OP q_j
@@ -137,7 +162,10 @@ bool lanczos_shift_invert(const ShiftInvertProblem& p, const double* start, int 
     w.noalias() -= a * qj;
     Bw.noalias() = B * w;
     const double b_raw = std::sqrt(std::max(0.0, w.dot(Bw)));
-    anorm = std::max(anorm, std::abs(a) + b_raw + (j > 0 ? beta[j - 1] : 0.0));
+    // |OP q_j| in the B norm (the three terms), the scale of this step's
+    // rounding: a breakdown is a beta at that level, whatever |theta_max| is.
+    const double local =
+        std::sqrt(a * a + b_raw * b_raw + (j > 0 ? beta[j - 1] * beta[j - 1] : 0.0));
     // The three-term recurrence leaves w orthogonal to the basis only in
     // exact arithmetic: the solves' rounding (about eps times the condition
     // number of L - sigma B) grows by up to |theta_max| / beta per step.
@@ -145,20 +173,27 @@ bool lanczos_shift_invert(const ShiftInvertProblem& p, const double* start, int 
     // of w (Daniel-Gragg-Kaufman-Stewart), as after a cancellation.
     double b = project_out(j);
     alpha.push_back(a + h[j]);
-    if (b < 0.717 * b_raw) b = project_out(j), ++c.second_passes;
-    if (!(b > 1e3 * eps * anorm)) {
-      // An invariant subspace: continue with a fresh vector B-orthogonal to
-      // the basis (T splits into blocks; repeated eigenvalues need this on
-      // small, symmetric meshes).
+    if (b < 0.717 * b_raw) {
+      b = project_out(j);
+      alpha.back() += h[j];
+      ++c.second_passes;
+    }
+    if (!(b > 1e3 * eps * local)) {
+      // An invariant subspace (a breakdown): a fresh vector B-orthogonal
+      // to the basis; T splits into blocks there (beta = 0).
       fresh_vector(w, static_cast<std::uint64_t>(j) + 1);
       Eigen::VectorXd Bs = B * w;
       apply(Bs, w);
       Bw.noalias() = B * w;
+      const double fresh = std::sqrt(std::max(0.0, w.dot(Bw)));
       project_out(j);
       b = project_out(j);
-      if (!(b > 0)) break;
-      V.col(j + 1) = w / b;
-      Bq = Bw / b;
+      // Nothing left outside the basis: T's eigenvalues are OP's, exactly.
+      exhausted = !(b > 1e3 * eps * fresh);
+      if (!exhausted) {
+        V.col(j + 1) = w / b;
+        Bq = Bw / b;
+      }
       beta.push_back(0.0);
     } else {
       V.col(j + 1) = w / b;
@@ -168,29 +203,33 @@ bool lanczos_shift_invert(const ShiftInvertProblem& p, const double* start, int 
     m = j + 1;
     c.steps = m;
 
-    // Convergence: every few steps once the basis could hold the wanted set.
+    // Convergence: every few steps once the basis could hold the wanted set,
+    // never right after a block ended (its zero beta would make every Ritz
+    // estimate zero).
     const int every = std::max(8, m / 16);
-    if (m >= nev + 2 && (m - last_check >= every || m == J)) {
-      last_check = m;
-      ++c.checks;
-      Eigen::VectorXd d = Eigen::Map<const Eigen::VectorXd>(alpha.data(), m);
-      Eigen::VectorXd e = Eigen::Map<const Eigen::VectorXd>(beta.data(), m - 1);
-      es.computeFromTridiagonal(d, e, Eigen::ComputeEigenvectors);
-      if (es.info() != Eigen::Success) break;
-      const Eigen::VectorXd& theta = es.eigenvalues();
-      wanted.resize(static_cast<std::size_t>(m));
-      std::iota(wanted.begin(), wanted.end(), 0);
-      std::stable_sort(wanted.begin(), wanted.end(),
-                       [&](int x, int y) { return std::abs(theta[x]) > std::abs(theta[y]); });
-      wanted.resize(static_cast<std::size_t>(nev));
-      int conv = 0;
-      for (int i : wanted) {
-        const double bound = beta[m - 1] * std::abs(es.eigenvectors()(m - 1, i));
-        if (bound <= tol_r * std::max(eps23, std::abs(theta[i]))) ++conv;
-      }
-      c.converged = conv;
-      done = conv == nev;
+    const bool due = m - last_check >= every || m == J || exhausted;
+    if (!exhausted && (m < std::min(nev + 2, J) || !due || beta[m - 1] == 0.0)) continue;
+    if (m < nev) break;
+    last_check = m;
+    ++c.checks;
+    Eigen::VectorXd d = Eigen::Map<const Eigen::VectorXd>(alpha.data(), m);
+    Eigen::VectorXd e = Eigen::Map<const Eigen::VectorXd>(beta.data(), m - 1);
+    es.computeFromTridiagonal(d, e, Eigen::ComputeEigenvectors);
+    if (es.info() != Eigen::Success) break;
+    const Eigen::VectorXd& theta = es.eigenvalues();
+    wanted.resize(static_cast<std::size_t>(m));
+    std::iota(wanted.begin(), wanted.end(), 0);
+    std::stable_sort(wanted.begin(), wanted.end(),
+                     [&](int x, int y) { return std::abs(theta[x]) > std::abs(theta[y]); });
+    wanted.resize(static_cast<std::size_t>(nev));
+    int conv = 0;
+    for (int i : wanted) conv += converged(estimate(es.eigenvectors(), i, m), theta[i]);
+    c.converged = conv;
+    if (conv < nev) {
+      if (exhausted) break;
+      continue;
     }
+    done = true;
   }
   c.solve_cpu = t_solve;
   c.lanczos_cpu = thread_cpu() - t0 - t_solve;
@@ -210,12 +249,24 @@ bool lanczos_shift_invert(const ShiftInvertProblem& p, const double* start, int 
     S.col(k) = es.eigenvectors().col(i);
     pur[k] = beta[m - 1] * S(m - 1, k) / theta[i];
   }
-  Eigen::Map<Eigen::MatrixXd> Z(vectors, n, nev);
-  Z.noalias() = V.first(m) * S;
-  Z.noalias() += V.col(m) * pur.transpose();
+  Eigen::Map<Eigen::MatrixXd> out(vectors, n, nev);
+  out.noalias() = V.first(m) * S;
+  // (Nothing to add after a last block that ended: beta = 0, and column m
+  // was never written.)
+  if (beta[m - 1] != 0.0) out.noalias() += V.col(m) * pur.transpose();
   for (int k = 0; k < nev; ++k) values[k] = lambda_of(wanted[static_cast<std::size_t>(k)]);
   c.ritz_cpu = thread_cpu() - tr;
   return true;
+}
+
+}  // namespace
+
+bool lanczos_shift_invert(const ShiftInvertProblem& p, const double* start, int nev, int max_steps,
+                          double tol, double* values, double* vectors, LanczosCounters& c,
+                          std::atomic<long>* applies, const Eigen::MatrixXd* deflate) {
+  if (deflate && (deflate->rows() != p.B->rows() || deflate->cols() + nev >= p.B->rows()))
+    return false;
+  return lanczos_run(p, start, nev, max_steps, tol, values, vectors, c, applies, deflate);
 }
 
 }  // namespace foldkit

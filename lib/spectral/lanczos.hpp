@@ -23,11 +23,19 @@
 // loss of orthogonality assumes eps-sized rounding in OP and missed the
 // solves' by four orders of magnitude.)
 //
-// A breakdown (beta at rounding level: an invariant subspace, as repeated
-// eigenvalues of a symmetric mesh give) continues from a fresh vector
-// orthogonal to the basis. Single-threaded; the same inputs give the same
-// bytes (fixed operation order, 64-byte aligned basis columns).
+// Repeated eigenvalues: a single-vector Krylov space meets each distinct
+// eigenvalue once in exact arithmetic, so a copy of a repeated one (exact
+// on symmetric meshes: an icosphere keeps multiplets of up to 5) is found
+// only if rounding brings it in, and the convergence test cannot see a
+// missing one. The caller checks the count by inertia (eigen_solve: the
+// slices' overlaps, and a factorisation below the largest eigenvalue of an
+// unsliced run) and looks for what is missing with a run deflated by the
+// pairs found (`deflate`). A breakdown (beta at the rounding level of
+// |OP q_j|: an invariant subspace) continues from a fresh vector; checks
+// never run right after one. Single-threaded; the same inputs give the
+// same bytes (fixed operation order, 64-byte aligned basis columns).
 #pragma once
+#include <Eigen/Core>
 #include <atomic>
 #include <functional>
 
@@ -40,6 +48,7 @@ struct LanczosCounters {
   int applies = 0;         // operator applies (steps, the start vector, restarts)
   int second_passes = 0;   // second Gram-Schmidt passes (after a cancellation)
   int checks = 0;          // convergence checks (eigen-decompositions of T)
+  int limit = 0;           // the step limit used (max_steps capped at #V)
   int converged = 0;       // wanted Ritz values converged at the end
   double solve_cpu = 0;    // CPU s in the solves with L - sigma B
   double lanczos_cpu = 0;  // CPU s in the recurrence, re-orthogonalisation, checks
@@ -64,8 +73,12 @@ struct ShiftInvertProblem {
 // progress). Returns true when all nev converged within max_steps; false
 // leaves values and vectors unspecified and counters.converged telling how
 // many had.
+// deflate: #V x k B-orthonormal vectors (eigenvectors found before, k + nev
+// < #V) whose span the run stays out of: it then finds the nev eigenpairs
+// nearest sigma in their B-orthogonal complement. Null: none.
 bool lanczos_shift_invert(const ShiftInvertProblem& p, const double* start, int nev, int max_steps,
                           double tol, double* values, double* vectors, LanczosCounters& counters,
-                          std::atomic<long>* applies = nullptr);
+                          std::atomic<long>* applies = nullptr,
+                          const Eigen::MatrixXd* deflate = nullptr);
 
 }  // namespace foldkit

@@ -46,6 +46,11 @@ struct Problem {
   }
 };
 
+// icosphere(2): 162 vertices, repeated eigenvalues.
+Mesh icosphere_problem() {
+  return icosphere(2);
+}
+
 struct Outcome {
   bool ok = false;
   Eigen::VectorXd values;
@@ -70,16 +75,16 @@ Outcome run(const Problem& pr, double sigma, int nev, const Eigen::VectorXd& sta
   return r;
 }
 
-void expect_eigenpairs(const Problem& pr, const Outcome& r, double sigma) {
+void expect_eigenpairs(const Problem& pr, const Outcome& r, double sigma, double rel = 1e-10) {
   const int nev = static_cast<int>(r.values.size());
   const std::vector<double> want = pr.nearest(sigma, nev);
   const double scale = std::abs(want.back()) + std::abs(sigma);
   for (int k = 0; k < nev; ++k)
-    EXPECT_NEAR(r.values[k], want[static_cast<std::size_t>(k)], 1e-10 * scale) << k;
+    EXPECT_NEAR(r.values[k], want[static_cast<std::size_t>(k)], rel * scale) << k;
   const Eigen::MatrixXd G = r.vectors.transpose() * (pr.B * r.vectors);
-  EXPECT_LT((G - Eigen::MatrixXd::Identity(nev, nev)).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((G - Eigen::MatrixXd::Identity(nev, nev)).cwiseAbs().maxCoeff(), rel);
   const Eigen::MatrixXd R = pr.L * r.vectors - pr.B * r.vectors * r.values.asDiagonal();
-  EXPECT_LT(R.cwiseAbs().maxCoeff(), 1e-9 * scale);
+  EXPECT_LT(R.cwiseAbs().maxCoeff(), 10 * rel * scale);
 }
 
 }  // namespace
@@ -133,6 +138,21 @@ TEST(Lanczos, BreakdownContinuesWithAFreshVector) {
     EXPECT_NEAR(std::abs(vectors(static_cast<int>(std::lround(std::sqrt(want[k]))) - 1, k)), 1.0,
                 1e-12)
         << k;
+}
+
+// A shift within 1e-12 (relative) of an eigenvalue: |theta_max| is about
+// 1e12 times the others, which must not make ordinary steps look like
+// breakdowns (a threshold relative to |theta_max| took beta = 0.004 for
+// one and accepted a residual of 0.1). The solves' condition number (1e12)
+// costs accuracy: 1e-8 of the scale is asked here, not 1e-10.
+TEST(Lanczos, ShiftNextToAnEigenvalue) {
+  const Problem pr(icosphere_problem());
+  const double sigma = pr.values[30] * (1 + 1e-12);
+  Eigen::VectorXd start = Eigen::VectorXd::Ones(pr.L.rows());
+  start[5] = 3;
+  const Outcome r = run(pr, sigma, 20, start, 160);
+  ASSERT_TRUE(r.ok);
+  expect_eigenpairs(pr, r, sigma, 1e-8);
 }
 
 // Too few steps allowed: false, and the counters say how far it got.

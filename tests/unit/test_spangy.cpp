@@ -4,6 +4,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
@@ -407,6 +408,42 @@ TEST(EigenSolve, UnrestartedLanczosFindsRepeatedEigenvalues) {
     // Same eigenspaces: a's vectors lie in b's span of the first N.
     Eigen::MatrixXd G = b.vectors.transpose() * (B * a.vectors);
     for (int i = 0; i + 10 < N; ++i) EXPECT_NEAR(G.col(i).norm(), 1.0, 1e-8) << i;
+  }
+}
+
+// Every N against a dense generalised solver (Eigen's, independent) on
+// icospheres, whose spectra repeat (multiplets of up to 5): unsliced runs
+// (the unrestarted method confirms its set with a fresh block) and sliced
+// ones (inertia and overlaps), up to N = #V - 1. Without the confirmation
+// the unsliced runs returned a later eigenvalue for a missed copy at 4 to 9
+// of these N per mesh.
+TEST(EigenSolve, EveryNOnIcospheresMatchesADenseSolver) {
+  for (int level : {0, 1, 2, 3}) {
+    const Mesh m = icosphere(level);
+    SparseMatrixd L, B;
+    laplace_beltrami(m.points, m.cells, L, B);
+    const int n = static_cast<int>(L.rows());
+    const Eigen::MatrixXd Ld = L, Bd = B;
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense(Ld, Bd,
+                                                                          Eigen::EigenvaluesOnly);
+    std::vector<int> Ns;
+    if (level < 3)
+      for (int N = 1; N < n; N += (n < 50 ? 1 : 7)) Ns.push_back(N);
+    else  // where the unsliced runs went wrong, and a larger one
+      Ns = {20, 24, 25, 30, 31, 32, 45, 46, 52, 120};
+    Ns.push_back(n - 1);
+    for (int N : Ns)
+      for (bool slicing : {false, true}) {
+        if (slicing && N < 20) continue;
+        EigenSolveOptions o;
+        o.slicing = slicing;
+        o.slice_eigenpairs = 12;
+        const EigenPairs e = eigen_solve(L, B, N, o);
+        const double scale = std::max(dense.eigenvalues()[N - 1], dense.eigenvalues()[1]);
+        for (int i = 0; i < N; ++i)
+          ASSERT_NEAR(e.values[i], dense.eigenvalues()[i], 1e-9 * scale)
+              << "level " << level << " N " << N << " index " << i << " slicing " << slicing;
+      }
   }
 }
 
