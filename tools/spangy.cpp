@@ -104,6 +104,7 @@ SpangyMemory check_memory(const SparseMatrixd& L, int n, const std::string& src)
   mi.eigenpairs = opt.eigenpairs;
   mi.slice_eigenpairs = opt.slice;
   mi.workers = threads();
+  mi.arpack = opt.lanczos == "arpack";
   if (opt.eigen_in.empty()) {
     mi.factor_nonzeros = with_context(src, [&] { return ldlt_factor_nonzeros(L); });
   } else {

@@ -49,11 +49,11 @@ SpangyMemory spangy_memory(const SpangyMemoryInput& in) {
     // and lh.gii.
     nev = std::ceil(1.25 * N / m.slices) + 10;
     nev = std::min(nev, n - 2);
-    ncv = std::min(n, 2 * nev + 1);
+    ncv = std::min(n, in.arpack ? 2 * nev + 1 : 3 * nev + 20);
   } else {
     m.slices = 1;
     nev = N;
-    ncv = std::min(n, std::max(2 * N + 1, N + 20));
+    ncv = std::min(n, in.arpack ? std::max(2 * N + 1, N + 20) : 3 * N + 20);
   }
   m.results = 8.0 * m.slices * nev * (n + 1);
   // CHOLMOD simplicial factor: values and row indices (12 bytes an entry),

@@ -10,8 +10,8 @@
 //   - each Lanczos run holds a basis of ncv = 2 nev + 1 vectors of #V doubles
 //     (plus ncv^2 tridiagonal work), runs go `workers` at a time in forked
 //     processes, each with its own basis (ARPACK's ncv; the unrestarted
-//     method touches the vectors it reaches, about 2.1 nev + 1 on lh.gii,
-//     which the model's 1.25 N / K + 10 eigenpairs per run cover);
+//     method touches the vectors it reaches: 2.1 nev on lh.gii, up to 3 nev
+//     on small meshes, so its runs are modelled with 3 nev + 20);
 //   - the results of all runs (about 1.25 N eigenvectors with the overlaps)
 //     sit in one block, are copied out of it (twice that for a moment), then
 //     into the #V by N eigenvector matrix;
@@ -34,6 +34,7 @@ struct SpangyMemoryInput {
   int slice_eigenpairs = 0;          // eigen_solve's slice_eigenpairs (0 = automatic)
   int workers = 1;                   // Lanczos runs at once (spangy --threads)
   bool solve = true;                 // false: eigenpairs read from a file (no factors, no Lanczos)
+  bool arpack = false;               // spangy --lanczos arpack (else the unrestarted method)
 };
 
 struct SpangyMemory {

@@ -90,6 +90,14 @@ TEST(SpangyMemory, Structure) {
   EXPECT_DOUBLE_EQ(four.lanczos, 4 * one.lanczos);
   in.workers = 100;
   EXPECT_DOUBLE_EQ(spangy_memory(in).lanczos, 16 * one.lanczos);
+  // ARPACK's basis is 2 nev + 1 vectors, the unrestarted method's up to
+  // about 3 nev (modelled 3 nev + 20).
+  in.workers = 1;
+  in.arpack = true;
+  const SpangyMemory arpack = spangy_memory(in);
+  EXPECT_LT(arpack.lanczos, one.lanczos);
+  EXPECT_GT(arpack.lanczos, 0.6 * one.lanczos);
+  in.arpack = false;
   // Eigenpairs from a file: the matrices and the eigenvectors only.
   in.solve = false;
   const SpangyMemory file = spangy_memory(in);
