@@ -25,6 +25,7 @@
 #include "core/error.hpp"
 #include "spectral/process_pool.hpp"
 #include "spectral/sparse_ldlt.hpp"
+#include "spectral/start_vector.hpp"
 
 extern "C" {
 // ARPACK (arpack-ng, LP64): reverse-communication symmetric Lanczos.
@@ -100,18 +101,6 @@ Factor factor_near(const SparseMatrixd& L, const SparseMatrixd& B, const SparseL
               " (singular or not positive semi-definite L, or B not positive definite)");
 }
 
-// Deterministic starting vector (ARPACK info = 1), the same for every run.
-void starting_vector(double* r, int n) {
-  std::uint64_t s = 0x9E3779B97F4A7C15ull;
-  for (int i = 0; i < n; ++i) {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    r[i] = static_cast<double>(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;
-  }
-}
-
 struct RunStatus {
   int info = 0;        // ARPACK info of the failing call (0 = fine)
   int stage = 0;       // 0 ok, 1 dsaupd, 3 too few converged, 4 exception, 5 own Lanczos
@@ -159,7 +148,7 @@ void arpack_run(const Factor& f, const SparseMatrixd& B, int nev, int ncv, int m
   const int lworkl = ncv * (ncv + 8);
   AlignedBuffer resid(n), v(static_cast<std::size_t>(n) * ncv), workd(3 * std::size_t(n)),
       workl(static_cast<std::size_t>(lworkl));
-  starting_vector(resid.p, n);
+  start_vector(resid.p, n, 0);  // ARPACK info = 1: the same for every run
   int iparam[11] = {0}, ipntr[11] = {0};
   iparam[0] = 1;  // exact shifts
   iparam[2] = maxit;
@@ -252,7 +241,7 @@ void unrestarted_run(const Factor& f, const SparseMatrixd& L, const SparseMatrix
                      int max_steps, double tol, double* values, double* vectors, RunStatus& st) {
   const int n = static_cast<int>(B.rows());
   AlignedBuffer start(n);
-  starting_vector(start.p, n);
+  start_vector(start.p, n, 0);
   ShiftInvertProblem p;
   p.L = &L;
   p.B = &B;
@@ -413,8 +402,7 @@ bool complete_run(const SparseMatrixd& L, const SparseMatrixd& B, const SparseLD
   p.sigma = f.sigma;
   p.solve = [&f](const double* x, double* y) { f.ldlt->solve(x, y); };
   Eigen::VectorXd start(n), values(missing);
-  starting_vector(start.data(), n);
-  for (int i = 0; i < n; i += 3) start[i] = -start[i];  // not the first run's vector
+  start_vector(start.data(), n, 1);  // not the first run's vector
   Eigen::MatrixXd vectors(n, missing);
   LanczosCounters c;
   const Eigen::MatrixXd found = r.vectors;

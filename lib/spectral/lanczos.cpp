@@ -3,8 +3,8 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
 #include "spectral/lanczos.hpp"
+#include "spectral/start_vector.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -41,10 +41,10 @@ double thread_cpu() {
 // vectorised products then sum in one order in every process). Not zeroed:
 // the columns a run never reaches stay unmapped pages.
 struct Basis {
-  Index n, ld, cols;
+  Index n, ld;
   double* p = nullptr;
-  Basis(Index rows, Index columns) : n(rows), ld((rows + 7) / 8 * 8), cols(columns) {
-    p = static_cast<double*>(std::aligned_alloc(64, sizeof(double) * std::size_t(ld * cols)));
+  Basis(Index rows, Index columns) : n(rows), ld((rows + 7) / 8 * 8) {
+    p = static_cast<double*>(std::aligned_alloc(64, sizeof(double) * std::size_t(ld * columns)));
     if (!p) throw std::bad_alloc();
   }
   ~Basis() { std::free(p); }
@@ -54,26 +54,9 @@ struct Basis {
   BasisMap first(Index m) { return BasisMap(p, n, m, Stride(ld)); }
 };
 
-// Deterministic pseudo-random vector for a restart after a breakdown.
-void fresh_vector(Eigen::VectorXd& r, std::uint64_t seed) {
-  std::uint64_t s = seed * 0xD1B54A32D192ED03ull + 0x2545F4914F6CDD1Dull;
-  for (Index i = 0; i < r.size(); ++i) {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    r[i] = static_cast<double>(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;
-  }
-}
-
-}  // namespace
-
-namespace {
-
-// One Lanczos run (the header's method) in the
-// B-orthogonal complement of Z (#V x k, B-orthonormal; none when null):
-// every new vector is projected out of Z too, so the run sees OP restricted
-// to the complement.
+// One Lanczos run (the header's method) in the B-orthogonal complement of Z (#V x k, B-orthonormal;
+// none when null): every new vector is projected out of Z too, so the run sees OP restricted to the
+// complement.
 bool lanczos_run(const ShiftInvertProblem& p, const double* start, int nev, int max_steps,
                  double tol, double* values, double* vectors, LanczosCounters& c,
                  std::atomic<long>* applies, const Eigen::MatrixXd* Z) {
@@ -143,12 +126,6 @@ bool lanczos_run(const ShiftInvertProblem& p, const double* start, int nev, int 
   int last_check = 0, m = 0;
   bool done = false;
   bool exhausted = false;
-  // Ritz estimate of column i of S (rows x rows): the last row's beta. A
-  // block that ended in a breakdown is an invariant subspace (its residual
-  // at rounding level), so its Ritz pairs are exact.
-  auto estimate = [&](const Eigen::MatrixXd& S, Eigen::Index i, int rows) {
-    return beta[static_cast<std::size_t>(rows - 1)] * std::abs(S(rows - 1, i));
-  };
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es;
   std::vector<int> wanted;
   auto converged = [&](double bound, double theta) {
@@ -181,7 +158,7 @@ bool lanczos_run(const ShiftInvertProblem& p, const double* start, int nev, int 
     if (!(b > 1e3 * eps * local)) {
       // An invariant subspace (a breakdown): a fresh vector B-orthogonal
       // to the basis; T splits into blocks there (beta = 0).
-      fresh_vector(w, static_cast<std::uint64_t>(j) + 1);
+      start_vector(w.data(), n, static_cast<std::uint64_t>(j) + 2);
       Eigen::VectorXd Bs = B * w;
       apply(Bs, w);
       Bw.noalias() = B * w;
@@ -223,7 +200,11 @@ bool lanczos_run(const ShiftInvertProblem& p, const double* start, int nev, int 
                      [&](int x, int y) { return std::abs(theta[x]) > std::abs(theta[y]); });
     wanted.resize(static_cast<std::size_t>(nev));
     int conv = 0;
-    for (int i : wanted) conv += converged(estimate(es.eigenvectors(), i, m), theta[i]);
+    // Ritz estimates from the last row only: a block that ended in a
+    // breakdown is an invariant subspace (residual at rounding level), so
+    // its Ritz pairs are exact.
+    for (int i : wanted)
+      conv += converged(beta[m - 1] * std::abs(es.eigenvectors()(m - 1, i)), theta[i]);
     c.converged = conv;
     if (conv < nev) {
       if (exhausted) break;

@@ -13,8 +13,8 @@
 // recurrence takes alpha and beta first, so what is left for the pass
 // against the whole basis is only the rounding of the solves (about eps
 // times the condition number of L - sigma B, amplified by up to
-// |theta_max| / beta per step): one pass (two reads of the basis) keeps the
-// basis orthonormal to rounding, and a second pass runs only when the first
+// |theta_max| / beta per step): one pass (reading the basis once, 8 columns
+// at a time) keeps the basis orthonormal to rounding, and a second pass runs only when the first
 // removed a large part of the vector. No restarts: the basis grows until the
 // nev wanted Ritz values satisfy ARPACK's test (Ritz estimate beta_m |s_mi|
 // <= tol max(eps^2/3, |theta_i|)), checked every max(8, m/16) steps; about
@@ -27,13 +27,13 @@
 // eigenvalue once in exact arithmetic, so a copy of a repeated one (exact
 // on symmetric meshes: an icosphere keeps multiplets of up to 5) is found
 // only if rounding brings it in, and the convergence test cannot see a
-// missing one. The caller checks the count by inertia (eigen_solve: the
-// slices' overlaps, and a factorisation below the largest eigenvalue of an
-// unsliced run) and looks for what is missing with a run deflated by the
-// pairs found (`deflate`). A breakdown (beta at the rounding level of
-// |OP q_j|: an invariant subspace) continues from a fresh vector; checks
-// never run right after one. Single-threaded; the same inputs give the
-// same bytes (fixed operation order, 64-byte aligned basis columns).
+// missing one. The caller checks the count by inertia (eigen_solve's
+// complete_run: factorisations just inside the range an unsliced run, or a
+// slice that disagrees with a neighbour, found) and looks for what is
+// missing with a run deflated by the pairs found (`deflate`). A breakdown (beta at the rounding
+// level of |OP q_j|: an invariant subspace) continues from a fresh vector; checks never run right
+// after one. Single-threaded; the same inputs give the same bytes (fixed operation order, 64-byte
+// aligned basis columns).
 #pragma once
 #include <Eigen/Core>
 #include <atomic>
@@ -45,14 +45,14 @@ namespace foldkit {
 
 struct LanczosCounters {
   int steps = 0;           // Lanczos steps (tridiagonal size m)
-  int applies = 0;         // operator applies (steps, the start vector, restarts)
+  int applies = 0;         // operator applies (steps, the start vector, fresh vectors)
   int second_passes = 0;   // second Gram-Schmidt passes (after a cancellation)
   int checks = 0;          // convergence checks (eigen-decompositions of T)
   int limit = 0;           // the step limit used (max_steps capped at #V)
   int converged = 0;       // wanted Ritz values converged at the end
   double solve_cpu = 0;    // CPU s in the solves with L - sigma B
   double lanczos_cpu = 0;  // CPU s in the recurrence, re-orthogonalisation, checks
-  double ritz_cpu = 0;     // CPU s forming and cleaning the Ritz vectors
+  double ritz_cpu = 0;     // CPU s forming the Ritz vectors
 };
 
 struct ShiftInvertProblem {

@@ -139,7 +139,6 @@ struct SparseLDLT::Impl {
   std::unique_ptr<EigenLDLT> eig;
 #if FOLDKIT_CHOLMOD
   cholmod_common common;
-  SparseMatrixd lower;
   cholmod_factor* factor = nullptr;
   // The factor by supernodes, for the solves (spectral/supernodal_solve.hpp:
   // 1.5x faster than CHOLMOD's simplicial solves on lh.gii); CHOLMOD's copy
@@ -190,9 +189,9 @@ bool SparseLDLT::factor(const SparseMatrixd& A, const SparseLDLTAnalysis& analys
     dmin = std::min(dmin, std::abs(d));
   };
 #if FOLDKIT_CHOLMOD
-  m.lower = A.triangularView<Eigen::Lower>();
-  m.lower.makeCompressed();
-  cholmod_sparse S = lower_view(m.n, p, rows, m.lower.valuePtr());
+  SparseMatrixd lower = A.triangularView<Eigen::Lower>();  // CHOLMOD's input, this call only
+  lower.makeCompressed();
+  cholmod_sparse S = lower_view(m.n, p, rows, lower.valuePtr());
   if (m.factor) cholmod_free_factor(&m.factor, &m.common);
   m.factor = cholmod_copy_factor(an.symbolic, &m.common);
   if (!m.factor)
