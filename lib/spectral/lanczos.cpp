@@ -235,7 +235,28 @@ bool lanczos_run(const ShiftInvertProblem& p, const double* start, int nev, int 
   // (Nothing to add after a last block that ended: beta = 0, and column m
   // was never written.)
   if (beta[m - 1] != 0.0) out.noalias() += V.col(m) * pur.transpose();
-  for (int k = 0; k < nev; ++k) values[k] = lambda_of(wanted[static_cast<std::size_t>(k)]);
+  // Eigenvalues as Rayleigh quotients z^T L z / z^T B z of the Ritz
+  // vectors, not sigma + 1/theta: T carries rounding of about eps |theta_max|
+  // (the solves' condition number), which moves lambda = sigma + 1/theta by
+  // eps |theta_max| / theta^2, 1e-7 relative for the far pairs of a shift
+  // 1e-12 from an eigenvalue; the quotient's error is the square of the
+  // vector's and sees L and B only. Near-equal values can swap: the pairs
+  // are sorted again.
+  Eigen::VectorXd Lz(n), Bz(n);
+  Eigen::VectorXd q(nev);
+  for (int k = 0; k < nev; ++k) {
+    Lz.noalias() = *p.L * out.col(k);
+    Bz.noalias() = *p.B * out.col(k);
+    q[k] = out.col(k).dot(Lz) / out.col(k).dot(Bz);
+  }
+  std::vector<int> order(static_cast<std::size_t>(nev));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return q[x] < q[y]; });
+  if (!std::is_sorted(q.begin(), q.end())) {
+    const Eigen::MatrixXd Z = out;
+    for (int k = 0; k < nev; ++k) out.col(k) = Z.col(order[static_cast<std::size_t>(k)]);
+  }
+  for (int k = 0; k < nev; ++k) values[k] = q[order[static_cast<std::size_t>(k)]];
   c.ritz_cpu = thread_cpu() - tr;
   return true;
 }

@@ -75,12 +75,13 @@ Outcome run(const Problem& pr, double sigma, int nev, const Eigen::VectorXd& sta
   return r;
 }
 
-void expect_eigenpairs(const Problem& pr, const Outcome& r, double sigma, double rel = 1e-10) {
+void expect_eigenpairs(const Problem& pr, const Outcome& r, double sigma, double rel = 1e-10,
+                       double rel_values = 1e-10) {
   const int nev = static_cast<int>(r.values.size());
   const std::vector<double> want = pr.nearest(sigma, nev);
   const double scale = std::abs(want.back()) + std::abs(sigma);
   for (int k = 0; k < nev; ++k)
-    EXPECT_NEAR(r.values[k], want[static_cast<std::size_t>(k)], rel * scale) << k;
+    EXPECT_NEAR(r.values[k], want[static_cast<std::size_t>(k)], rel_values * scale) << k;
   const Eigen::MatrixXd G = r.vectors.transpose() * (pr.B * r.vectors);
   EXPECT_LT((G - Eigen::MatrixXd::Identity(nev, nev)).cwiseAbs().maxCoeff(), rel);
   const Eigen::MatrixXd R = pr.L * r.vectors - pr.B * r.vectors * r.values.asDiagonal();
@@ -144,7 +145,10 @@ TEST(Lanczos, BreakdownContinuesWithAFreshVector) {
 // 1e12 times the others, which must not make ordinary steps look like
 // breakdowns (a threshold relative to |theta_max| took beta = 0.004 for
 // one and accepted a residual of 0.1). The solves' condition number (1e12)
-// costs accuracy: 1e-8 of the scale is asked here, not 1e-10.
+// costs the vectors accuracy (residuals about 1e-9 of the scale, so 1e-8 is
+// asked of them); the eigenvalues, Rayleigh quotients, keep 1e-10 (as
+// sigma + 1/theta the far members of a multiplet split by 1e-7 in the
+// sanitizer build).
 TEST(Lanczos, ShiftNextToAnEigenvalue) {
   const Problem pr(icosphere_problem());
   const double sigma = pr.values[30] * (1 + 1e-12);
@@ -152,7 +156,7 @@ TEST(Lanczos, ShiftNextToAnEigenvalue) {
   start[5] = 3;
   const Outcome r = run(pr, sigma, 20, start, 160);
   ASSERT_TRUE(r.ok);
-  expect_eigenpairs(pr, r, sigma, 1e-8);
+  expect_eigenpairs(pr, r, sigma, 1e-8, 1e-10);
 }
 
 // Too few steps allowed: false, and the counters say how far it got.
