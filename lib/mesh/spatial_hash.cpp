@@ -15,7 +15,7 @@ int SpatialHash::coord(double v, int axis) const {
   return static_cast<int>(c);
 }
 
-SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell) {
+SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell, const char* selected) {
   if (!(cell > 0.0) || !std::isfinite(cell))
     throw Error("spatial hash: cell width " + std::to_string(cell) + " is not positive");
   if (lo.rows() != hi.rows()) throw Error("spatial hash: lower and upper corner counts differ");
@@ -32,30 +32,88 @@ SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell) {
   for (int k = 0; k < 3; ++k)
     n_[k] = static_cast<std::int64_t>(std::floor(extent[k] * inv_cell_)) + 1;
 
-  lo_.resize(3 * static_cast<std::size_t>(nb));
-  std::vector<std::int32_t> hi_c(3 * static_cast<std::size_t>(nb));
-  std::size_t total = 0;
+  // Each box's cell range; lo_c is kept for the sparse path's first-cell bits.
+  std::vector<std::int32_t> lo_c(3 * static_cast<std::size_t>(nb)),
+      hi_c(3 * static_cast<std::size_t>(nb));
+  std::size_t total = 0;  // entries without the selection
   for (Eigen::Index b = 0; b < nb; ++b) {
     std::size_t count = 1;
     for (int k = 0; k < 3; ++k) {
       const std::size_t i = 3 * static_cast<std::size_t>(b) + k;
-      lo_[i] = coord(lo(b, k), k);
-      hi_c[i] = std::max(coord(hi(b, k), k), lo_[i]);
-      count *= static_cast<std::size_t>(hi_c[i] - lo_[i] + 1);
+      lo_c[i] = coord(lo(b, k), k);
+      hi_c[i] = std::max(coord(hi(b, k), k), lo_c[i]);
+      count *= static_cast<std::size_t>(hi_c[i] - lo_c[i] + 1);
     }
     total += count;
   }
-
+  const std::int64_t ncells = n_[0] * n_[1] * n_[2];
+  const bool dense = ncells <= 4 * static_cast<std::int64_t>(total) + (std::int64_t{1} << 16) &&
+                     total < (std::size_t{1} << 32);
+  // f(key, first) for every cell of box b, first the bits of first_.
+  auto box_cells = [&](Eigen::Index b, auto&& f) {
+    const std::int32_t* l = &lo_c[3 * static_cast<std::size_t>(b)];
+    const std::int32_t* h = &hi_c[3 * static_cast<std::size_t>(b)];
+    for (std::int64_t iz = l[2]; iz <= h[2]; ++iz)
+      for (std::int64_t iy = l[1]; iy <= h[1]; ++iy)
+        for (std::int64_t ix = l[0]; ix <= h[0]; ++ix)
+          f((iz * n_[1] + iy) * n_[0] + ix,
+            (ix == l[0] ? 1u : 0u) | (iy == l[1] ? 2u : 0u) | (iz == l[2] ? 4u : 0u));
+  };
+  // With a selection, the cells holding a selected box (dense: a flag per
+  // cell; sparse: their sorted keys) bound where the other boxes go.
+  std::vector<char> marked_cell;
+  std::vector<std::int64_t> marked_key;
+  if (selected) {
+    if (dense) marked_cell.assign(static_cast<std::size_t>(ncells), 0);
+    for (Eigen::Index b = 0; b < nb; ++b)
+      if (selected[b])
+        box_cells(b, [&](std::int64_t key, unsigned) {
+          if (dense)
+            marked_cell[static_cast<std::size_t>(key)] = 1;
+          else
+            marked_key.push_back(key);
+        });
+    std::sort(marked_key.begin(), marked_key.end());
+    marked_key.erase(std::unique(marked_key.begin(), marked_key.end()), marked_key.end());
+  }
   auto each_entry = [&](auto&& emit) {
     for (Eigen::Index b = 0; b < nb; ++b) {
-      const std::int32_t* l = &lo_[3 * static_cast<std::size_t>(b)];
-      const std::int32_t* h = &hi_c[3 * static_cast<std::size_t>(b)];
-      for (std::int64_t iz = l[2]; iz <= h[2]; ++iz)
-        for (std::int64_t iy = l[1]; iy <= h[1]; ++iy)
-          for (std::int64_t ix = l[0]; ix <= h[0]; ++ix)
-            emit((iz * n_[1] + iy) * n_[0] + ix, static_cast<int>(b));
+      const bool all = !selected || selected[b];
+      box_cells(b, [&](std::int64_t key, unsigned first) {
+        if (all || (dense ? marked_cell[static_cast<std::size_t>(key)] != 0
+                          : std::binary_search(marked_key.begin(), marked_key.end(), key)))
+          emit(key, static_cast<int>(b), first);
+      });
     }
   };
+  corner_.resize(6 * static_cast<std::size_t>(nb));
+  for (Eigen::Index b = 0; b < nb; ++b)
+    for (int k = 0; k < 3; ++k) {
+      corner_[6 * static_cast<std::size_t>(b) + k] = lo(b, k);
+      corner_[6 * static_cast<std::size_t>(b) + 3 + k] = hi(b, k);
+    }
+  if (dense) {
+    // Counting sort by cell; boxes are emitted in index order, so each
+    // cell's boxes are ascending, as the sorted entries of the sparse path.
+    cell_start_.assign(static_cast<std::size_t>(ncells) + 1, 0);
+    each_entry(
+        [&](std::int64_t key, int, unsigned) { ++cell_start_[static_cast<std::size_t>(key) + 1]; });
+    for (std::size_t k = 0; k < static_cast<std::size_t>(ncells); ++k)
+      cell_start_[k + 1] += cell_start_[k];
+    const std::size_t n = cell_start_.back();
+    box_.resize(n);
+    first_.resize(n);
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    each_entry([&](std::int64_t key, int b, unsigned first) {
+      const std::size_t e = fill[static_cast<std::size_t>(key)]++;
+      box_[e] = b;
+      first_[e] = static_cast<std::uint8_t>(first);
+    });
+    for (std::size_t k = 0; k < static_cast<std::size_t>(ncells); ++k)
+      if (cell_start_[k] < cell_start_[k + 1]) occupied_.push_back(cell_start_[k]);
+    occupied_.push_back(n);
+    return;
+  }
   auto push = [&](std::int64_t key, int b, std::size_t e) {
     box_[e] = b;
     if (keys_.empty() || keys_.back() != key) {
@@ -63,61 +121,36 @@ SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell) {
       start_.push_back(e);
     }
   };
-  box_.resize(total);
-  const std::int64_t ncells = n_[0] * n_[1] * n_[2];
-  if (ncells <= 4 * static_cast<std::int64_t>(total) + (std::int64_t{1} << 16) &&
-      total < (std::size_t{1} << 32)) {
-    // Dense: counting sort by cell; boxes are emitted in index order, so each
-    // cell's boxes are ascending, as the sorted entries of the sparse path.
-    cell_start_.assign(static_cast<std::size_t>(ncells) + 1, 0);
-    each_entry([&](std::int64_t key, int) { ++cell_start_[static_cast<std::size_t>(key) + 1]; });
-    for (std::size_t k = 0; k < static_cast<std::size_t>(ncells); ++k)
-      cell_start_[k + 1] += cell_start_[k];
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    each_entry([&](std::int64_t key, int b) { box_[fill[static_cast<std::size_t>(key)]++] = b; });
-    mark_first_cells();
-    return;
-  }
   if (ncells <= (std::int64_t{1} << 32)) {
     // Common case: (key, box) packed in one word sorts about twice as fast.
     std::vector<std::uint64_t> entry;
-    entry.reserve(total);
-    each_entry([&](std::int64_t key, int b) {
+    each_entry([&](std::int64_t key, int b, unsigned) {
       entry.push_back(static_cast<std::uint64_t>(key) << 32 | static_cast<std::uint32_t>(b));
     });
     std::sort(entry.begin(), entry.end());
+    box_.resize(entry.size());
     for (std::size_t e = 0; e < entry.size(); ++e)
       push(static_cast<std::int64_t>(entry[e] >> 32), static_cast<int>(entry[e] & 0xffffffffu), e);
   } else {
     std::vector<std::pair<std::int64_t, int>> entry;
-    entry.reserve(total);
-    each_entry([&](std::int64_t key, int b) { entry.emplace_back(key, b); });
+    each_entry([&](std::int64_t key, int b, unsigned) { entry.emplace_back(key, b); });
     std::sort(entry.begin(), entry.end());
+    box_.resize(entry.size());
     for (std::size_t e = 0; e < entry.size(); ++e) push(entry[e].first, entry[e].second, e);
   }
-  start_.push_back(total);
-  mark_first_cells();
-}
-
-void SpatialHash::mark_first_cells() {
-  first_.assign(box_.size(), 0);
-  auto mark = [&](std::int64_t key, std::size_t e0, std::size_t e1) {
+  start_.push_back(box_.size());
+  // First-cell bits from each entry's cell and its box's first cell.
+  first_.resize(box_.size());
+  for (std::size_t k = 0; k < keys_.size(); ++k) {
+    const std::int64_t key = keys_[k];
     const std::int64_t c[3] = {key % n_[0], (key / n_[0]) % n_[1], key / (n_[0] * n_[1])};
-    for (std::size_t e = e0; e < e1; ++e) {
-      const std::int32_t* l = &lo_[3 * static_cast<std::size_t>(box_[e])];
+    for (std::size_t e = start_[k]; e < start_[k + 1]; ++e) {
+      const std::int32_t* l = &lo_c[3 * static_cast<std::size_t>(box_[e])];
       first_[e] = static_cast<std::uint8_t>((c[0] == l[0] ? 1 : 0) | (c[1] == l[1] ? 2 : 0) |
                                             (c[2] == l[2] ? 4 : 0));
     }
-  };
-  if (!cell_start_.empty()) {
-    for (std::size_t k = 0; k + 1 < cell_start_.size(); ++k)
-      if (cell_start_[k] < cell_start_[k + 1])
-        mark(static_cast<std::int64_t>(k), cell_start_[k], cell_start_[k + 1]);
-  } else {
-    for (std::size_t k = 0; k < keys_.size(); ++k) mark(keys_[k], start_[k], start_[k + 1]);
   }
-  lo_.clear();
-  lo_.shrink_to_fit();
+  occupied_ = start_;
 }
 
 }  // namespace foldkit

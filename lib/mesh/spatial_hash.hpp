@@ -10,12 +10,14 @@
 // sorted and each row of cells costs one binary search. Both give the same
 // visits in the same order. Each box is
 // entered in every cell its extent overlaps, so boxes of any size are found;
-// the cell width only trades memory against the number of candidates.
+// the cell width only trades memory against the number of cells scanned.
+// The grid keeps a copy of the boxes' corners (48 bytes a box, in box
+// order), so a query reports only the boxes that meet the query box and a
+// join tests its cells' boxes without the caller's arrays.
 #pragma once
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "mesh/mesh.hpp"
@@ -29,18 +31,36 @@ class SpatialHash {
   // cell: cell width in that unit, > 0. Throws Error on non-finite corners or
   // a non-positive cell width. The width is enlarged if the grid would need
   // more than about 2^20 cells along an axis.
-  SpatialHash(const Points& lo, const Points& hi, double cell);
+  // selected: null, or #B flags (nonzero: selected). With flags, a box that
+  // is not selected is entered only in the cells that hold a selected box:
+  // the grid of a join with the same flags (cell_pairs), which needs no
+  // other cell, built in time and memory near the selected boxes rather
+  // than the whole set (a partial contact update re-lists the pairs of a
+  // tenth of the surface). query() then sees only those cells.
+  SpatialHash(const Points& lo, const Points& hi, double cell, const char* selected = nullptr);
 
-  // Calls visit(b) exactly once for every box b whose cell range overlaps the
-  // cell range of the query box [qlo, qhi]. That is a superset of the boxes
-  // that intersect the query box. Visits are ordered by cell key, then by box
-  // index, so they depend only on the input, never on threads. Thread-safe.
-  // Boxes b >= before are skipped before any other work (a search for the
-  // pairs b < a of a set with itself): a cell's boxes are ascending, so its
-  // scan stops at the first of them.
+  // Calls visit(b) exactly once for every box b that meets the closed query
+  // box [qlo, qhi] (lo_b <= qhi and hi_b >= qlo on every axis), and for no
+  // other. Visits are ordered by cell key, then by box index, so they depend
+  // only on the input, never on threads. Thread-safe.
   template <class Visit>
-  void query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi, Visit&& visit,
-             int before = std::numeric_limits<int>::max()) const;
+  void query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi, Visit&& visit) const;
+
+  // The join: over k < occupied_cells(), cell_pairs(k, selected, split,
+  // visit) calls visit(a, b), a < b, exactly once for every pair of boxes
+  // that meet (closed boxes, as for query), in the lowest cell the two share
+  // (along each axis the first cell of one of them), and for no other pair.
+  // split = 0: all such pairs (the boxes with themselves); split > 0: only
+  // those with a < split <= b (the boxes below split against the others).
+  // selected: null, or the flags the grid was built with, and then only the
+  // pairs with at least one selected box. A cell of k boxes costs up to
+  // k^2 / 2 box tests on k boxes (in the cache after the first row), where
+  // a query per box reads every box of the cells around its query box.
+  // The cells are independent (a parallel loop over k needs no
+  // locks); within one, visits are ordered by a, then b.
+  std::size_t occupied_cells() const { return occupied_.empty() ? 0 : occupied_.size() - 1; }
+  template <class Visit>
+  void cell_pairs(std::size_t k, const char* selected, int split, Visit&& visit) const;
 
   double cell() const { return cell_; }
   std::size_t entries() const { return box_.size(); }
@@ -58,18 +78,19 @@ class SpatialHash {
   std::vector<std::int64_t> keys_;  // sparse: distinct occupied cell keys, ascending
   std::vector<std::size_t> start_;  // entries of keys_[k] are box_[start_[k] .. start_[k+1])
   std::vector<int> box_;            // box index per entry
+  std::vector<double> corner_;      // #B x 6: each box's lo (3), then hi (3)
+  // Entry offsets of the occupied cells in key order, then the entry count.
+  std::vector<std::size_t> occupied_;
   // Per entry, bit k: the entry's cell is the first of its box along axis
   // k. A query reports a box in the lowest cell both ranges share: there,
   // along each axis, the cell is the query's first or the box's first, so
   // the test reads one byte in entry order (not the box's corner cells).
   std::vector<std::uint8_t> first_;
-  std::vector<std::int32_t> lo_;  // #B x 3 lower cell coordinates (construction only)
-  void mark_first_cells();
 };
 
 template <class Visit>
-void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi, Visit&& visit,
-                        int before) const {
+void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi,
+                        Visit&& visit) const {
   if (box_.empty()) return;
   int lo[3], hi[3];
   for (int k = 0; k < 3; ++k) {
@@ -84,20 +105,20 @@ void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d&
   auto visit_cell = [&](int ix, int iy, int iz, std::size_t e0, std::size_t e1) {
     const unsigned need =
         (ix != lo[0] ? 1u : 0u) | (iy != lo[1] ? 2u : 0u) | (iz != lo[2] ? 4u : 0u);
-    // The cell's boxes below `before` are a prefix; the first-cell test is
-    // a coin toss per entry: select without branches into a buffer, then
-    // visit in entry order.
+    // The first-cell and box tests are a coin toss per entry: select
+    // without branches into a buffer, then visit in entry order.
     int chosen[64];
-    for (std::size_t c0 = e0; c0 < e1 && box_[c0] < before; c0 += 64) {
+    for (std::size_t c0 = e0; c0 < e1; c0 += 64) {
       const std::size_t c1 = std::min(e1, c0 + 64);
       int n = 0;
-      std::size_t e = c0;
-      for (; e < c1 && box_[e] < before; ++e) {
+      for (std::size_t e = c0; e < c1; ++e) {
+        const double* b = &corner_[6 * static_cast<std::size_t>(box_[e])];
         chosen[n] = box_[e];
-        n += static_cast<int>((first_[e] & need) == need);
+        n += static_cast<int>(((first_[e] & need) == need) & (b[0] <= qhi[0]) & (b[1] <= qhi[1]) &
+                              (b[2] <= qhi[2]) & (b[3] >= qlo[0]) & (b[4] >= qlo[1]) &
+                              (b[5] >= qlo[2]));
       }
       for (int k = 0; k < n; ++k) visit(chosen[k]);
-      if (e < c1) break;
     }
   };
   for (int iz = lo[2]; iz <= hi[2]; ++iz)
@@ -117,6 +138,39 @@ void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d&
         visit_cell(static_cast<int>(*it - row), iy, iz, start_[k], start_[k + 1]);
       }
     }
+}
+
+template <class Visit>
+void SpatialHash::cell_pairs(std::size_t k, const char* selected, int split, Visit&& visit) const {
+  const std::size_t e0 = occupied_[k], e1 = occupied_[k + 1];
+  // A join of two sets: the cell's boxes below split are a prefix.
+  const std::size_t m =
+      split > 0 ? static_cast<std::size_t>(
+                      std::lower_bound(box_.begin() + static_cast<std::ptrdiff_t>(e0),
+                                       box_.begin() + static_cast<std::ptrdiff_t>(e1), split) -
+                      box_.begin())
+                : e1;
+  int chosen[64];
+  for (std::size_t i = e0; i < m; ++i) {
+    const int a = box_[i];
+    // Without a selected box here, only selected partners count.
+    const bool any = selected == nullptr || selected[a] != 0;
+    const double* ca = &corner_[6 * static_cast<std::size_t>(a)];
+    const unsigned fa = first_[i];
+    for (std::size_t c0 = split > 0 ? m : i + 1; c0 < e1; c0 += 64) {
+      const std::size_t c1 = std::min(e1, c0 + 64);
+      int n = 0;
+      for (std::size_t j = c0; j < c1; ++j) {
+        const double* cb = &corner_[6 * static_cast<std::size_t>(box_[j])];
+        chosen[n] = box_[j];
+        n += static_cast<int>((any | (selected != nullptr && selected[box_[j]] != 0)) &
+                              ((fa | first_[j]) == 7u) & (ca[0] <= cb[3]) & (ca[1] <= cb[4]) &
+                              (ca[2] <= cb[5]) & (cb[0] <= ca[3]) & (cb[1] <= ca[4]) &
+                              (cb[2] <= ca[5]));
+      }
+      for (int q = 0; q < n; ++q) visit(a, chosen[q]);
+    }
+  }
 }
 
 }  // namespace foldkit

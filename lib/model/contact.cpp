@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,25 +40,47 @@ double cell_boxes(const Cells& cells, const Points& p, Points& lo, Points& hi) {
   return extent_sum;
 }
 
-// The box and the vertices of every cell (triangle or edge) packed in one
-// 64-byte record: the candidate tests of a rebuild read one cache line per
-// candidate instead of three (lo, hi and the cell's vertices).
-struct alignas(64) CellRecord {
-  double lo[3], hi[3];
-  int v[3];  // the vertices (an edge's third is -1)
-};
-template <class Cells>
-std::vector<CellRecord> cell_records(const Cells& cells, const Points& lo, const Points& hi) {
-  std::vector<CellRecord> rec(static_cast<std::size_t>(cells.rows()));
-  for (Eigen::Index t = 0; t < cells.rows(); ++t) {
-    CellRecord& c = rec[static_cast<std::size_t>(t)];
-    for (int k = 0; k < 3; ++k) {
-      c.lo[k] = lo(t, k);
-      c.hi[k] = hi(t, k);
-      c.v[k] = k < cells.cols() ? cells(t, k) : -1;
+// Brings b (Contact::AnchorBoxes) up to date with the anchors p (#V x 3)
+// for the cells (#C x k vertex ids) with changed[c] nonzero, or all of them
+// when changed is null (or b is new), the grown boxes too when grow > 0.
+// Returns the sum of every box's largest extent.
+template <class Cells, class Boxes>
+double refresh_boxes(const Cells& cells, const Points& p, const char* changed, double grow,
+                     Boxes& b) {
+  const Eigen::Index nc = cells.rows(), k = cells.cols();
+  if (b.lo.rows() != nc) {
+    b.lo.resize(nc, 3);
+    b.hi.resize(nc, 3);
+    b.rec.resize(static_cast<std::size_t>(nc));
+    if (grow > 0.0) {
+      b.glo.resize(nc, 3);
+      b.ghi.resize(nc, 3);
     }
+    changed = nullptr;
   }
-  return rec;
+  double extent_sum = 0.0;
+  for (Eigen::Index t = 0; t < nc; ++t) {
+    if (!changed || changed[t]) {
+      b.lo.row(t) = p.row(cells(t, 0));
+      b.hi.row(t) = b.lo.row(t);
+      for (Eigen::Index c = 1; c < k; ++c) {
+        b.lo.row(t) = b.lo.row(t).cwiseMin(p.row(cells(t, c)));
+        b.hi.row(t) = b.hi.row(t).cwiseMax(p.row(cells(t, c)));
+      }
+      auto& r = b.rec[static_cast<std::size_t>(t)];
+      for (int j = 0; j < 3; ++j) {
+        r.lo[j] = b.lo(t, j);
+        r.hi[j] = b.hi(t, j);
+        r.v[j] = j < k ? cells(t, j) : -1;
+      }
+      if (grow > 0.0) {
+        b.glo.row(t) = b.lo.row(t).array() - grow;
+        b.ghi.row(t) = b.hi.row(t).array() + grow;
+      }
+    }
+    extent_sum += (b.hi.row(t) - b.lo.row(t)).maxCoeff();
+  }
+  return extent_sum;
 }
 
 // hits: the indices c < n of the active entries of scratch (PairForce or
@@ -81,6 +102,10 @@ template <class Near>
 bool by_anchor_distance(const Near& l, const Near& r) {
   return l.distance < r.distance || (l.distance == r.distance && l.pair < r.pair);
 }
+
+// Cell width of the edge pairs' grid, in skins hs (or the mean edge box,
+// if larger).
+constexpr double kEdgeCellSkins = 3.0;
 
 // Padding, in units of a, of the proximity queries beyond the box tests'
 // radius: far above the rounding of coordinates of size 1, far below a cell.
@@ -375,8 +400,9 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
     }
   const bool all_moved = moved.size() == surface_nodes_.size();
 
-  Points lo, hi;
-  const double extent_sum = cell_boxes(faces_, anchor, lo, hi);
+  const double extent_sum =
+      refresh_boxes(faces_, anchor, all_moved ? nullptr : tri_moved.data(), 0.0, tri_boxes_);
+  const Points &lo = tri_boxes_.lo, &hi = tri_boxes_.hi;
   const double cell = std::max(3.0 * hs_, nf > 0 ? extent_sum / static_cast<double>(nf) : 0.0);
   const double hs = hs_;
   // The grids' queries are padded by kQueryPad a beyond the box tests'
@@ -386,7 +412,7 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
   const double pad = kQueryPad * a_;
   // Pair (node, t) at the anchor: the box test, then the exact distance
   // (the same expressions whichever side of the pair asks).
-  const std::vector<CellRecord> tris = cell_records(faces_, lo, hi);
+  const std::vector<CellRecord>& tris = tri_boxes_.rec;
   auto listed = [&](int node, int t, double& distance) {
     // Cheap tests before the exact distance, without branches (as for the
     // edge pairs): a triangle of the node's own, the box test.
@@ -511,60 +537,29 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
   // edge pairs act only below 0.5 hc).
   const Eigen::Index ne = edges_.rows();
   std::vector<char> edge_moved(static_cast<std::size_t>(ne), 0);
-  std::vector<int> moved_edges;
+  Eigen::Index moved_edges = 0;
   for (Eigen::Index i = 0; i < ne; ++i)
     if (is_moved[static_cast<std::size_t>(edges_(i, 0))] ||
         is_moved[static_cast<std::size_t>(edges_(i, 1))]) {
       edge_moved[static_cast<std::size_t>(i)] = 1;
-      moved_edges.push_back(static_cast<int>(i));
+      ++moved_edges;
     }
-  const bool all_moved = moved_edges.size() == static_cast<std::size_t>(ne);
-  Points lo, hi;
-  const double extent_sum = cell_boxes(edges_, anchor, lo, hi);
-  const double cell = std::max(3.0 * hs_, ne > 0 ? extent_sum / static_cast<double>(ne) : 0.0);
-  const SpatialHash grid(lo, hi, cell);
-  const std::vector<CellRecord> rec = cell_records(edges_, lo, hi);
-  // Per moved edge i: (other edge e, distance) of its pairs, each unordered
-  // pair once: with another moved edge only from the larger of the two.
-  std::vector<std::vector<std::pair<int, double>>> lists(moved_edges.size());
-  const double r = edge_list_radius(), pad = kQueryPad * a_;  // as in relist_node_pairs
-  const std::ptrdiff_t nm = static_cast<std::ptrdiff_t>(moved_edges.size());
-#pragma omp parallel for schedule(dynamic, 64) if (nm > kMinParallel)
-  for (std::ptrdiff_t m = 0; m < nm; ++m) {
-    const int me = moved_edges[static_cast<std::size_t>(m)];
-    std::vector<std::pair<int, double>>& out = lists[static_cast<std::size_t>(m)];
-    grid.query(
-        lo.row(me).array() - (r + pad), hi.row(me).array() + (r + pad),
-        [&](int other) {
-          // The pair as the lists hold it, first < second: the same
-          // expressions whichever edge asks. The cheap tests (itself, asked
-          // from the other side, adjacent edges, the box test) are
-          // combined without branches: each alone is a coin toss, together
-          // they reject nine candidates in ten.
-          const int i = std::min(me, other), e = std::max(me, other);
-          const CellRecord &ci = rec[static_cast<std::size_t>(i)],
-                           &ce = rec[static_cast<std::size_t>(e)];
-          const int a0 = ci.v[0], a1 = ci.v[1], b0 = ce.v[0], b1 = ce.v[1];
-          bool skip =
-              (other == me) | ((edge_moved[static_cast<std::size_t>(other)] != 0) & (other > me));
-          skip |= (a0 == b0) | (a0 == b1) | (a1 == b0) | (a1 == b1);  // adjacent edges
-          for (int k = 0; k < 3; ++k) skip |= (ci.lo[k] - ce.hi[k] > r) | (ce.lo[k] - ci.hi[k] > r);
-          if (skip) return;
-          const SegmentClosest c = segment_segment_distance(row3(anchor, a0), row3(anchor, a1),
-                                                            row3(anchor, b0), row3(anchor, b1));
-          if (!(c.distance < r)) return;
-          // Edges closer than the edge gap in the reference are a fine patch of
-          // one sheet, not two surfaces meeting: left to the node-triangle pairs
-          // (docs/design.md section 4.7).
-          if (std::binary_search(rest_edge_pairs_.begin(), rest_edge_pairs_.end(),
-                                 std::make_pair(i, e)))
-            return;
-          out.emplace_back(other, c.distance);
-        },
-        // A full rebuild lists each pair under its larger edge: the smaller
-        // edges only, a prefix of every cell.
-        all_moved ? me : std::numeric_limits<int>::max());
-  }
+  const bool all_moved = moved_edges == ne;
+  const double r = edge_list_radius(), grow = 0.5 * (r + kQueryPad * a_);
+  const double extent_sum =
+      refresh_boxes(edges_, anchor, all_moved ? nullptr : edge_moved.data(), grow, edge_boxes_);
+  const std::vector<CellRecord>& rec = edge_boxes_.rec;
+  // A pair is listed when its edges' boxes are within r of each other
+  // along every axis and then their distance is below r: boxes grown by
+  // r / 2 (and the pad, as in relist_node_pairs) meet for every such pair,
+  // so the grid's self-join over the grown boxes finds each candidate once,
+  // in the lowest cell the two share, instead of a query per moved edge
+  // reading every edge of the cells around it (docs/design.md section 4.7,
+  // "Search").
+  const double cell =
+      std::max(kEdgeCellSkins * hs_, ne > 0 ? extent_sum / static_cast<double>(ne) : 0.0);
+  const char* selected = all_moved ? nullptr : edge_moved.data();
+  const SpatialHash grid(edge_boxes_.glo, edge_boxes_.ghi, cell, selected);
   struct Fresh {
     int first, second;
     double distance;
@@ -572,10 +567,38 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
       return first < o.first || (first == o.first && second < o.second);
     }
   };
+  // Candidates (i, e), i < e, with at least one moved edge (the join skips
+  // the others: their pairs are kept), then the exact tests. The cheap
+  // ones (adjacent edges, the box test) are combined without branches:
+  // each alone is a coin toss.
+  auto test = [&](int i, int e, std::vector<Fresh>& out) {
+    const CellRecord &ci = rec[static_cast<std::size_t>(i)], &ce = rec[static_cast<std::size_t>(e)];
+    const int a0 = ci.v[0], a1 = ci.v[1], b0 = ce.v[0], b1 = ce.v[1];
+    bool skip = (a0 == b0) | (a0 == b1) | (a1 == b0) | (a1 == b1);  // adjacent edges
+    for (int k = 0; k < 3; ++k) skip |= (ci.lo[k] - ce.hi[k] > r) | (ce.lo[k] - ci.hi[k] > r);
+    if (skip) return;
+    const SegmentClosest c = segment_segment_distance(row3(anchor, a0), row3(anchor, a1),
+                                                      row3(anchor, b0), row3(anchor, b1));
+    if (!(c.distance < r)) return;
+    // Edges closer than the edge gap in the reference are a fine patch of
+    // one sheet, not two surfaces meeting: left to the node-triangle pairs
+    // (docs/design.md section 4.7).
+    if (std::binary_search(rest_edge_pairs_.begin(), rest_edge_pairs_.end(), std::make_pair(i, e)))
+      return;
+    out.push_back({i, e, c.distance});
+  };
   std::vector<Fresh> fresh;
-  for (std::size_t m = 0; m < moved_edges.size(); ++m)
-    for (const auto& [other, d] : lists[m])
-      fresh.push_back({std::min(moved_edges[m], other), std::max(moved_edges[m], other), d});
+  const std::ptrdiff_t nk = static_cast<std::ptrdiff_t>(grid.occupied_cells());
+#pragma omp parallel if (nk > kMinParallel)
+  {
+    std::vector<Fresh> mine;
+#pragma omp for schedule(dynamic, 64) nowait
+    for (std::ptrdiff_t k = 0; k < nk; ++k)
+      grid.cell_pairs(static_cast<std::size_t>(k), selected, 0,
+                      [&](int i, int e) { test(i, e, mine); });
+#pragma omp critical
+    fresh.insert(fresh.end(), mine.begin(), mine.end());
+  }
   std::sort(fresh.begin(), fresh.end());
 
   const std::size_t np = edge_first_.size();

@@ -279,6 +279,21 @@ class Contact {
   mutable std::vector<double> moved_scratch_;
   mutable double moved_max_ = 0.0;
   mutable std::vector<int> hit_scratch_;
+  // The boxes at the anchors of the surface triangles (tri_boxes_) and
+  // edges (edge_boxes_), kept between list events: an update recomputes
+  // those with a re-anchored vertex only (the others' anchors, and so their
+  // bytes, are unchanged). rec packs each box with its vertices in one
+  // 64-byte record: a candidate test reads one cache line.
+  struct alignas(64) CellRecord {
+    double lo[3], hi[3];
+    int v[3];  // the vertices (an edge's third is -1)
+  };
+  struct AnchorBoxes {
+    Points lo, hi;    // #C x 3
+    Points glo, ghi;  // #C x 3, grown by the join's half radius (edges; empty for triangles)
+    std::vector<CellRecord> rec;
+  };
+  AnchorBoxes tri_boxes_, edge_boxes_;
   // Pairs touching at rest (reference positions), found once: node-triangle
   // pairs closer than hc with their distance, sorted; edge pairs (rows of
   // edges_, first < second) closer than edge_gap(), sorted.

@@ -49,6 +49,8 @@ nlohmann::ordered_json grow_report(const GrowSegment& g) {
   j["contact_rebuilds"] = g.contact.rebuilds;
   j["contact_updates"] = g.contact.updates;
   j["contact_reanchored_nodes"] = g.contact.reanchored_nodes;
+  j["contact_wall_s"] = g.contact.wall_s;
+  j["contact_share"] = g.wall_s > 0 ? g.contact.wall_s / g.wall_s : 0.0;
   return j;
 }
 

@@ -35,7 +35,9 @@ struct GrowSegment {
 // deformed_bound_ratio_min (substep.hpp), max_base_step_displacement_over_a,
 // contact_rebuilds, contact_updates, contact_reanchored_nodes (the segment's
 // full proximity-list rebuilds, the first at its start included, partial
-// updates and re-anchored nodes: Contact::update).
+// updates and re-anchored nodes: Contact::update), contact_wall_s (wall
+// seconds of the segment's contact work in the time loop) and
+// contact_share (contact_wall_s / wall_s, 0 without loop time).
 nlohmann::ordered_json grow_report(const GrowSegment& g);
 
 // 1e9 wall_s / (steps tets), 0 when there is no tet-step (grow's summary line too).

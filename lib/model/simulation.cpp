@@ -1,5 +1,6 @@
 #include "model/simulation.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -121,6 +122,7 @@ long Simulation::compute_forces(double t, double* energy) {
   if (static_cast<double>(inverted) > inv_limit)
     fail("inverted elements (det <= 0)", static_cast<double>(inverted), inv_limit);
   if (contact_) {
+    const auto t0 = std::chrono::steady_clock::now();
     // Only the nodes that moved are re-anchored and their pairs re-listed
     // (the lists stay those of a full rebuild at the anchors).
     if (contact_->anchor().rows() == 0 || contact_->needs_rebuild(x_)) contact_->update(x_, &v_);
@@ -129,6 +131,7 @@ long Simulation::compute_forces(double t, double* energy) {
     mass_.resize(vn.size());
     for (std::size_t i = 0; i < vn.size(); ++i) mass_[i] = p_.density * vn[i];
     contact_->add_forces(x_, f_, mass_, kContactReferenceVolume * p_.density * a_ * a_ * a_);
+    contact_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return inverted;
 }
@@ -141,7 +144,7 @@ std::size_t Simulation::contact_pairs_now() {
 
 Simulation::ContactCounts Simulation::contact_counts() const {
   if (!contact_) return {};
-  return {contact_->rebuilds(), contact_->updates(), contact_->reanchored_nodes()};
+  return {contact_->rebuilds(), contact_->updates(), contact_->reanchored_nodes(), contact_wall_s_};
 }
 
 double Simulation::contact_distance() const {

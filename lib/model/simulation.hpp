@@ -105,9 +105,13 @@ class Simulation {
   double contact_distance() const;
   // Proximity-list work of the contact so far (zeros without contact):
   // full rebuilds, partial updates and the surface nodes re-anchored by
-  // either (Contact::update).
+  // either (Contact::update), and the wall seconds of the steps' contact
+  // work (list checks, rebuilds and updates, pair forces; a steady clock
+  // around them in every force evaluation, not in the constructor's
+  // restart rebuild).
   struct ContactCounts {
     std::size_t rebuilds = 0, updates = 0, reanchored_nodes = 0;
+    double wall_s = 0.0;
   };
   ContactCounts contact_counts() const;
 
@@ -154,6 +158,7 @@ class Simulation {
   Eigen::VectorXd y_, mask_;
   ElasticBody body_;
   std::unique_ptr<Contact> contact_;
+  double contact_wall_s_ = 0.0;  // contact_counts().wall_s
   std::vector<double> ke_;
   std::vector<double> mass_;  // #V node masses rho Vn0(t), for the contact stiffness bound
   int max_level_ = kMaxSubstepLevel;

@@ -21,8 +21,13 @@ grep -q "warning" err.txt && fail "default contact warns: $(cat err.txt)"
 jq -e '.contact_rebuilds >= 1 and (.contact_rebuilds + .contact_updates) >= 2 and
   .contact_reanchored_nodes >= .contact_rebuilds' on.json > /dev/null ||
   fail "contact counts in the report: $(jq -c '{contact_rebuilds, contact_updates, contact_reanchored_nodes}' on.json)"
+# ... and times the steps' contact work: a part of the loop, its share the ratio.
+jq -e '.contact_wall_s > 0 and .contact_wall_s < .wall_s and
+  ((.contact_share - .contact_wall_s / .wall_s) | fabs) < 1e-12' on.json > /dev/null ||
+  fail "contact time in the report: $(jq -c '{wall_s, contact_wall_s, contact_share}' on.json)"
 "$BIN/grow" -q --threads 1 s22.vtu --to-ga 22.05 --no-contact -o nc.vtu --report nc.json
-jq -e '.contact_rebuilds == 0 and .contact_updates == 0 and .contact_reanchored_nodes == 0' nc.json > /dev/null ||
+jq -e '.contact_rebuilds == 0 and .contact_updates == 0 and .contact_reanchored_nodes == 0 and
+  .contact_wall_s == 0 and .contact_share == 0' nc.json > /dev/null ||
   fail "contact counts without contact: $(jq -c . nc.json)"
 off=$(pairs off.vtu) on=$(pairs on.vtu)
 [ "$off" -gt 0 ] || fail "no interpenetration without contact ($off pairs): the scene does not fold"

@@ -137,61 +137,89 @@ TEST(SpatialHash, ReportsEveryOverlappingBoxOnce) {
     std::vector<int> sorted = got;
     std::sort(sorted.begin(), sorted.end());
     ASSERT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) << "duplicate";
-    for (int b = 0; b < nb; ++b) {
-      const bool overlap =
-          (lo.row(b).array() <= qhi.array()).all() && (hi.row(b).array() >= qlo.array()).all();
-      if (overlap) {
-        EXPECT_TRUE(std::binary_search(sorted.begin(), sorted.end(), b));
-      }
-    }
+    // Exactly the boxes that meet the query box: none that only share a cell.
+    std::vector<int> want;
+    for (int b = 0; b < nb; ++b)
+      if ((lo.row(b).array() <= qhi.array()).all() && (hi.row(b).array() >= qlo.array()).all())
+        want.push_back(b);
+    EXPECT_EQ(sorted, want) << "query " << q;
   }
 }
 
-TEST(SpatialHash, BeforeSkipsTheHigherBoxesOnly) {
-  // A dense grid (cell 0.7, boxes up to 3) and a sparse one (2000^3 cells of
-  // 0.005, boxes up to 0.012): query(..., before) gives exactly the boxes
-  // b < before of the plain query, in the same order.
-  for (const auto& [cell, size] : {std::pair{0.7, 3.0}, std::pair{0.005, 0.012}}) {
-    std::mt19937 rng(5);
-    Points lo, hi;
-    random_boxes(rng, 300, size, lo, hi);
-    const SpatialHash grid(lo, hi, cell);
-    for (int q = 0; q < 50; ++q) {
-      const Eigen::RowVector3d qlo = lo.row(q).array() - size / 4,
-                               qhi = hi.row(q).array() + size / 4;
-      std::vector<int> all, before;
-      grid.query(qlo, qhi, [&](int b) { all.push_back(b); });
-      grid.query(
-          qlo, qhi, [&](int b) { before.push_back(b); }, q);
-      std::vector<int> want;
-      for (int b : all)
-        if (b < q) want.push_back(b);
-      EXPECT_EQ(before, want) << "query " << q << ", cell " << cell;
-      EXPECT_TRUE(std::find(all.begin(), all.end(), q) != all.end());
-    }
-  }
-  // Crowded cells (hundreds of boxes each; the selection runs in chunks of
-  // 64): bounds at and around the chunk borders.
+// Crowded cells (hundreds of boxes each; the selection runs in chunks of
+// 64): exactly the boxes that meet the query, across the chunk borders.
+TEST(SpatialHash, CrowdedCellsReportEveryMeetingBox) {
   std::mt19937 rng(8);
   Points lo, hi;
   random_boxes(rng, 700, 2.0, lo, hi);
   const SpatialHash grid(lo, hi, 6.0);
-  const Eigen::RowVector3d qlo(2, 2, 2), qhi(7, 7, 7);
+  ASSERT_GT(grid.entries() / 8, 64u);  // at most 8 cells: every cell over 64 entries on average
+  const Eigen::RowVector3d qlo(1, 1, 1), qhi(9, 9, 9);
   std::vector<int> all;
   grid.query(qlo, qhi, [&](int b) { all.push_back(b); });
-  ASSERT_GT(all.size(), 300u);
-  for (int b = 0; b < lo.rows(); ++b) {  // every box that meets the query, by brute force
-    if ((lo.row(b).array() <= qhi.array()).all() && (hi.row(b).array() >= qlo.array()).all()) {
-      EXPECT_TRUE(std::find(all.begin(), all.end(), b) != all.end()) << "box " << b;
+  std::sort(all.begin(), all.end());
+  std::vector<int> want;
+  for (int b = 0; b < lo.rows(); ++b)
+    if ((lo.row(b).array() <= qhi.array()).all() && (hi.row(b).array() >= qlo.array()).all())
+      want.push_back(b);
+  ASSERT_GT(want.size(), 300u);
+  EXPECT_EQ(all, want);
+}
+
+namespace {
+// Every pair (a, b), a < b, of boxes that meet, by brute force; split > 0:
+// only a < split <= b; selected: only pairs with a selected box.
+std::vector<std::pair<int, int>> meeting_pairs(const Points& lo, const Points& hi, int split,
+                                               const char* selected) {
+  std::vector<std::pair<int, int>> out;
+  for (int a = 0; a < lo.rows(); ++a)
+    for (int b = a + 1; b < lo.rows(); ++b) {
+      if (split > 0 && !(a < split && b >= split)) continue;
+      if (selected && !selected[a] && !selected[b]) continue;
+      if ((lo.row(a).array() <= hi.row(b).array()).all() &&
+          (lo.row(b).array() <= hi.row(a).array()).all())
+        out.emplace_back(a, b);
     }
-  }
-  for (int bound : {0, 1, 63, 64, 65, 127, 128, 129, 300, 699, 700}) {
-    std::vector<int> before, want;
-    grid.query(
-        qlo, qhi, [&](int b) { before.push_back(b); }, bound);
-    for (int b : all)
-      if (b < bound) want.push_back(b);
-    EXPECT_EQ(before, want) << "bound " << bound;
+  return out;
+}
+}  // namespace
+
+// The join against brute force: every meeting pair once and no other, for
+// the set with itself and two sets against each other, with and without a
+// selection (the grid then built near the selected boxes only), on a
+// dense grid and on a sparse one (one far box: 700^3 cells, mostly empty).
+TEST(SpatialHash, CellPairsAreExactlyTheMeetingPairs) {
+  const double cell = 0.7;
+  for (const bool sparse : {false, true}) {
+    std::mt19937 rng(9);
+    Points lo, hi;
+    random_boxes(rng, 400, 2.0, lo, hi);
+    if (sparse) {
+      lo.row(399).setConstant(490.0);
+      hi.row(399).setConstant(490.5);
+    }
+    std::vector<char> sel(400);
+    for (char& c : sel) c = static_cast<char>(rng() % 8 == 0);
+    const std::vector<const char*> selections = {nullptr, sel.data()};
+    for (const char* selected : selections)
+      for (int split : {0, 150}) {
+        const SpatialHash grid(lo, hi, cell, selected);
+        std::vector<std::pair<int, int>> got;
+        for (std::size_t k = 0; k < grid.occupied_cells(); ++k)
+          grid.cell_pairs(k, selected, split, [&](int a, int b) { got.emplace_back(a, b); });
+        const std::size_t visits = got.size();
+        std::sort(got.begin(), got.end());
+        EXPECT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end()) << "duplicate";
+        EXPECT_EQ(got.size(), visits);
+        const auto want = meeting_pairs(lo, hi, split, selected);
+        ASSERT_GT(want.size(), 20u);
+        EXPECT_EQ(got, want) << "sparse " << sparse << " split " << split << " selected "
+                             << (selected != nullptr);
+        // A selection keeps the grid near the selected boxes: fewer entries.
+        if (selected) {
+          EXPECT_LT(grid.entries(), SpatialHash(lo, hi, cell).entries());
+        }
+      }
   }
 }
 

@@ -32,7 +32,7 @@ TEST(GrowReport, KeysValuesAndOrder) {
   g.substeps.last_step = -1;  // (inconsistent on purpose: none gives null)
   g.substeps.min_bound_ratio = 0.75;
   g.substeps.max_base_displacement = 0.0625;  // 0.25 a
-  g.contact = {2, 9, 140};
+  g.contact = {2, 9, 140, 0.5};
   nlohmann::ordered_json j = grow_report(g);
   // GA of step 0 (t = 0) is 22 up to the bisection of ga_of_t.
   EXPECT_NEAR(j["substep_GA_first"].get<double>(), 22.0, 1e-12);
@@ -47,7 +47,8 @@ TEST(GrowReport, KeysValuesAndOrder) {
             "\"substeps\":30,\"substep_level_max\":3,\"substep_GA_first\":22.0,"
             "\"substep_GA_last\":null,\"substep_deformed_level_max\":1,"
             "\"deformed_bound_ratio_min\":0.75,\"max_base_step_displacement_over_a\":0.25,"
-            "\"contact_rebuilds\":2,\"contact_updates\":9,\"contact_reanchored_nodes\":140}");
+            "\"contact_rebuilds\":2,\"contact_updates\":9,\"contact_reanchored_nodes\":140,"
+            "\"contact_wall_s\":0.5,\"contact_share\":0.25}");
 }
 
 TEST(GrowReport, NoStepsGiveZeroNsPerTetStep) {
