@@ -15,13 +15,15 @@ int SpatialHash::coord(double v, int axis) const {
   return static_cast<int>(c);
 }
 
-SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell, const char* selected) {
+SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell, const char* selected,
+                         const int* keys) {
   if (!(cell > 0.0) || !std::isfinite(cell))
     throw Error("spatial hash: cell width " + std::to_string(cell) + " is not positive");
   if (lo.rows() != hi.rows()) throw Error("spatial hash: lower and upper corner counts differ");
   const Eigen::Index nb = lo.rows();
   if (nb == 0) return;
   if (!lo.allFinite() || !hi.allFinite()) throw Error("spatial hash: non-finite box corner");
+  if (keys) box_keys_.assign(keys, keys + 2 * nb);
   origin_ = lo.colwise().minCoeff();
   const Eigen::RowVector3d extent = hi.colwise().maxCoeff() - origin_;
   // Keys must fit in int64 and coordinates in int32: cap each axis at 2^20 cells.

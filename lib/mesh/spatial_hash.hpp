@@ -37,7 +37,12 @@ class SpatialHash {
   // other cell, built in time and memory near the selected boxes rather
   // than the whole set (a partial contact update re-lists the pairs of a
   // tenth of the surface). query() then sees only those cells.
-  SpatialHash(const Points& lo, const Points& hi, double cell, const char* selected = nullptr);
+  // keys: null, or #B x 2 ints (row-major): cell_pairs then leaves out the
+  // pairs of boxes that share a key (mesh edges sharing a vertex: two in
+  // three of the meeting edge boxes of a surface), inside its vectorised
+  // test instead of in the caller's.
+  SpatialHash(const Points& lo, const Points& hi, double cell, const char* selected = nullptr,
+              const int* keys = nullptr);
 
   // Calls visit(b) exactly once for every box b that meets the closed query
   // box [qlo, qhi] (lo_b <= qhi and hi_b >= qlo on every axis), and for no
@@ -53,7 +58,8 @@ class SpatialHash {
   // split = 0: all such pairs (the boxes with themselves); split > 0: only
   // those with a < split <= b (the boxes below split against the others).
   // selected: null, or the flags the grid was built with, and then only the
-  // pairs with at least one selected box. A cell of k boxes costs up to
+  // pairs with at least one selected box. Pairs that share a key (the
+  // constructor's keys) are left out. A cell of k boxes costs up to
   // k^2 / 2 box tests on k boxes (in the cache after the first row), where
   // a query per box reads every box of the cells around its query box.
   // The cells are independent (a parallel loop over k needs no
@@ -79,6 +85,7 @@ class SpatialHash {
   std::vector<std::size_t> start_;  // entries of keys_[k] are box_[start_[k] .. start_[k+1])
   std::vector<int> box_;            // box index per entry
   std::vector<double> corner_;      // #B x 6: each box's lo (3), then hi (3)
+  std::vector<int> box_keys_;       // #B x 2 keys of the boxes, or empty
   // Entry offsets of the occupied cells in key order, then the entry count.
   std::vector<std::size_t> occupied_;
   // Per entry, bit k: the entry's cell is the first of its box along axis
@@ -142,7 +149,7 @@ void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d&
 
 template <class Visit>
 void SpatialHash::cell_pairs(std::size_t k, const char* selected, int split, Visit&& visit) const {
-  const std::size_t e0 = occupied_[k], e1 = occupied_[k + 1];
+  const std::size_t e0 = occupied_[k], e1 = occupied_[k + 1], nk = e1 - e0;
   // A join of two sets: the cell's boxes below split are a prefix.
   const std::size_t m =
       split > 0 ? static_cast<std::size_t>(
@@ -150,26 +157,67 @@ void SpatialHash::cell_pairs(std::size_t k, const char* selected, int split, Vis
                                        box_.begin() + static_cast<std::ptrdiff_t>(e1), split) -
                       box_.begin())
                 : e1;
-  int chosen[64];
-  for (std::size_t i = e0; i < m; ++i) {
-    const int a = box_[i];
-    // Without a selected box here, only selected partners count.
-    const bool any = selected == nullptr || selected[a] != 0;
-    const double* ca = &corner_[6 * static_cast<std::size_t>(a)];
-    const unsigned fa = first_[i];
-    for (std::size_t c0 = split > 0 ? m : i + 1; c0 < e1; c0 += 64) {
-      const std::size_t c1 = std::min(e1, c0 + 64);
-      int n = 0;
-      for (std::size_t j = c0; j < c1; ++j) {
-        const double* cb = &corner_[6 * static_cast<std::size_t>(box_[j])];
-        chosen[n] = box_[j];
-        n += static_cast<int>((any | (selected != nullptr && selected[box_[j]] != 0)) &
-                              ((fa | first_[j]) == 7u) & (ca[0] <= cb[3]) & (ca[1] <= cb[4]) &
-                              (ca[2] <= cb[5]) & (cb[0] <= ca[3]) & (cb[1] <= ca[4]) &
-                              (cb[2] <= ca[5]));
-      }
-      for (int q = 0; q < n; ++q) visit(a, chosen[q]);
-    }
+  auto chosen = [&](std::uint8_t sa, unsigned fa, std::uint8_t sb, unsigned fb, const double* ca,
+                    const double* cb) {
+    // Without a selected box of the two, the pair does not count.
+    return ((sa | sb) != 0) & (((fa | fb) & 7u) == 7u) & (ca[0] <= cb[3]) & (ca[1] <= cb[4]) &
+           (ca[2] <= cb[5]) & (cb[0] <= ca[3]) & (cb[1] <= ca[4]) & (cb[2] <= ca[5]);
+  };
+  auto corner = [&](std::size_t e) { return &corner_[6 * static_cast<std::size_t>(box_[e])]; };
+  auto sel = [&](std::size_t e) -> std::uint8_t {
+    return selected == nullptr || selected[box_[e]] != 0;
+  };
+  constexpr std::size_t kJoinCell = 256;
+  auto shared = [&](std::size_t i, std::size_t j) {
+    if (box_keys_.empty()) return false;
+    const int* a = &box_keys_[2 * static_cast<std::size_t>(box_[i])];
+    const int* b = &box_keys_[2 * static_cast<std::size_t>(box_[j])];
+    return a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1];
+  };
+  if (nk > kJoinCell) {  // a crowded cell: pair by pair
+    for (std::size_t i = e0; i < m; ++i)
+      for (std::size_t j = split > 0 ? m : i + 1; j < e1; ++j)
+        if (chosen(sel(i), first_[i], sel(j), first_[j], corner(i), corner(j)) && !shared(i, j))
+          visit(box_[i], box_[j]);
+    return;
+  }
+  // The cell's boxes gathered into columns (corners, first-cell bits,
+  // selection): the test of one box against the rest of the cell is then
+  // a loop the compiler vectorises (AVX2 or AVX-512, whichever the build
+  // targets), and the pairs that pass are visited in order.
+  alignas(64) double lx[kJoinCell], ly[kJoinCell], lz[kJoinCell], ux[kJoinCell], uy[kJoinCell],
+      uz[kJoinCell];
+  alignas(64) std::uint8_t fb[kJoinCell], sb[kJoinCell], pass[kJoinCell];
+  alignas(64) int k0[kJoinCell], k1[kJoinCell];
+  const bool keyed = !box_keys_.empty();
+  for (std::size_t j = 0; j < nk; ++j) {
+    const double* c = corner(e0 + j);
+    lx[j] = c[0];
+    ly[j] = c[1];
+    lz[j] = c[2];
+    ux[j] = c[3];
+    uy[j] = c[4];
+    uz[j] = c[5];
+    fb[j] = first_[e0 + j];
+    sb[j] = sel(e0 + j);
+    // Without keys, two distinct values no box shares.
+    k0[j] = keyed ? box_keys_[2 * static_cast<std::size_t>(box_[e0 + j])] : -1;
+    k1[j] = keyed ? box_keys_[2 * static_cast<std::size_t>(box_[e0 + j]) + 1] : -2;
+  }
+  const std::size_t mk = m - e0;
+  for (std::size_t i = 0; i < mk; ++i) {
+    const double ax = lx[i], ay = ly[i], az = lz[i], bx = ux[i], by = uy[i], bz = uz[i];
+    const unsigned fa = fb[i];
+    const std::uint8_t sa = sb[i];
+    const int a0 = keyed ? k0[i] : -3, a1 = keyed ? k1[i] : -4;
+    const std::size_t j0 = split > 0 ? mk : i + 1;
+    for (std::size_t j = j0; j < nk; ++j)
+      pass[j] = static_cast<std::uint8_t>(
+          ((sa | sb[j]) != 0) & (((fa | fb[j]) & 7u) == 7u) & (ax <= ux[j]) & (ay <= uy[j]) &
+          (az <= uz[j]) & (lx[j] <= bx) & (ly[j] <= by) & (lz[j] <= bz) & (a0 != k0[j]) &
+          (a0 != k1[j]) & (a1 != k0[j]) & (a1 != k1[j]));
+    for (std::size_t j = j0; j < nk; ++j)
+      if (pass[j]) visit(box_[e0 + i], box_[e0 + j]);
   }
 }
 

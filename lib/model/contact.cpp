@@ -113,9 +113,13 @@ constexpr double kQueryPad = 1e-9;
 
 // update() re-anchors every surface node when more than this fraction of
 // them moved: measured on the default brain 34 -> 36 GW (8-58% of the nodes
-// moved per update; a partial update of a fifth of them took about as long
-// as a full rebuild) against the 2M-tet 0.0125 mesh (0.01-0.25%).
-constexpr double kFullRebuildFraction = 0.2;
+// moved per update) against the 2M-tet 0.0125 mesh (0.01-0.25%). With the
+// edge pairs from the grid's join (session 13) the contact time of the
+// former run was 53, 50, 58, 73 and 84 ms with 0.1, 0.15, 0.2, 0.3 and 0.7
+// (the moved nodes are spread out, so a partial update of a fifth of them
+// re-lists the pairs of most triangles and edges from both sides); the
+// latter stays below every one of them.
+constexpr double kFullRebuildFraction = 0.15;
 // Re-anchoring leads a node by its movement since its last anchor, at most
 // this fraction of reanchor_distance() (Contact::update). At the full
 // distance a re-anchored node would sit on the threshold of the next
@@ -559,7 +563,8 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
   const double cell =
       std::max(kEdgeCellSkins * hs_, ne > 0 ? extent_sum / static_cast<double>(ne) : 0.0);
   const char* selected = all_moved ? nullptr : edge_moved.data();
-  const SpatialHash grid(edge_boxes_.glo, edge_boxes_.ghi, cell, selected);
+  // Keys: the edges' vertices, so adjacent edges are left out in the join.
+  const SpatialHash grid(edge_boxes_.glo, edge_boxes_.ghi, cell, selected, edges_.data());
   struct Fresh {
     int first, second;
     double distance;
@@ -567,14 +572,13 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
       return first < o.first || (first == o.first && second < o.second);
     }
   };
-  // Candidates (i, e), i < e, with at least one moved edge (the join skips
-  // the others: their pairs are kept), then the exact tests. The cheap
-  // ones (adjacent edges, the box test) are combined without branches:
-  // each alone is a coin toss.
+  // Candidates (i, e), i < e, sharing no vertex, with at least one moved
+  // edge (the join skips the others: their pairs are kept), then the exact
+  // tests: the box test, the distance.
   auto test = [&](int i, int e, std::vector<Fresh>& out) {
     const CellRecord &ci = rec[static_cast<std::size_t>(i)], &ce = rec[static_cast<std::size_t>(e)];
     const int a0 = ci.v[0], a1 = ci.v[1], b0 = ce.v[0], b1 = ce.v[1];
-    bool skip = (a0 == b0) | (a0 == b1) | (a1 == b0) | (a1 == b1);  // adjacent edges
+    bool skip = false;
     for (int k = 0; k < 3; ++k) skip |= (ci.lo[k] - ce.hi[k] > r) | (ce.lo[k] - ci.hi[k] > r);
     if (skip) return;
     const SegmentClosest c = segment_segment_distance(row3(anchor, a0), row3(anchor, a1),

@@ -51,6 +51,9 @@
 // pair for any cell width and any triangle size. The width is the larger of
 // 3 hs and the mean triangle bounding-box extent: at most 8 cells per query,
 // few triangles per cell (2 hs to 4 hs measured within 20% of each other).
+// Edge pairs come from the grid's join of the edge boxes grown by half the
+// list radius, adjacent edges left out inside it (SpatialHash::cell_pairs;
+// docs/design.md section 4.7, "Search").
 //
 // Midplane (hemispheres = 2 only): a surface node whose reference position
 // lies more than 0.5 a to one side of the plane x[axis] = offset, and that is

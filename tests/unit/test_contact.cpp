@@ -169,13 +169,17 @@ TEST(SpatialHash, CrowdedCellsReportEveryMeetingBox) {
 namespace {
 // Every pair (a, b), a < b, of boxes that meet, by brute force; split > 0:
 // only a < split <= b; selected: only pairs with a selected box.
+// keys: only pairs sharing no key.
 std::vector<std::pair<int, int>> meeting_pairs(const Points& lo, const Points& hi, int split,
-                                               const char* selected) {
+                                               const char* selected, const int* keys) {
   std::vector<std::pair<int, int>> out;
   for (int a = 0; a < lo.rows(); ++a)
     for (int b = a + 1; b < lo.rows(); ++b) {
       if (split > 0 && !(a < split && b >= split)) continue;
       if (selected && !selected[a] && !selected[b]) continue;
+      if (keys && (keys[2 * a] == keys[2 * b] || keys[2 * a] == keys[2 * b + 1] ||
+                   keys[2 * a + 1] == keys[2 * b] || keys[2 * a + 1] == keys[2 * b + 1]))
+        continue;
       if ((lo.row(a).array() <= hi.row(b).array()).all() &&
           (lo.row(b).array() <= hi.row(a).array()).all())
         out.emplace_back(a, b);
@@ -187,39 +191,51 @@ std::vector<std::pair<int, int>> meeting_pairs(const Points& lo, const Points& h
 // The join against brute force: every meeting pair once and no other, for
 // the set with itself and two sets against each other, with and without a
 // selection (the grid then built near the selected boxes only), on a
-// dense grid and on a sparse one (one far box: 700^3 cells, mostly empty).
+// dense grid, on a sparse one (one far box: 700^3 cells, mostly empty) and
+// on crowded cells (over 256 boxes: the pair-by-pair path).
 TEST(SpatialHash, CellPairsAreExactlyTheMeetingPairs) {
-  const double cell = 0.7;
-  for (const bool sparse : {false, true}) {
+  for (const int kind : {0, 1, 2}) {
+    const bool sparse = kind == 1, crowded = kind == 2;
+    const double cell = crowded ? 6.0 : 0.7;
+    const int nb = crowded ? 2000 : 400;
     std::mt19937 rng(9);
     Points lo, hi;
-    random_boxes(rng, 400, 2.0, lo, hi);
+    random_boxes(rng, nb, 2.0, lo, hi);
     if (sparse) {
-      lo.row(399).setConstant(490.0);
-      hi.row(399).setConstant(490.5);
+      lo.row(nb - 1).setConstant(490.0);
+      hi.row(nb - 1).setConstant(490.5);
     }
-    std::vector<char> sel(400);
+    if (crowded) {
+      ASSERT_GT(SpatialHash(lo, hi, cell).entries() / 8, 256u);  // 8 cells
+    }
+    std::vector<char> sel(static_cast<std::size_t>(nb));
     for (char& c : sel) c = static_cast<char>(rng() % 8 == 0);
+    // Keys from a small range: about one pair in six shares one.
+    std::vector<int> keys(2 * static_cast<std::size_t>(nb));
+    for (int& key : keys) key = static_cast<int>(rng() % 24);
     const std::vector<const char*> selections = {nullptr, sel.data()};
+    const std::vector<const int*> keyings = {nullptr, keys.data()};
     for (const char* selected : selections)
-      for (int split : {0, 150}) {
-        const SpatialHash grid(lo, hi, cell, selected);
-        std::vector<std::pair<int, int>> got;
-        for (std::size_t k = 0; k < grid.occupied_cells(); ++k)
-          grid.cell_pairs(k, selected, split, [&](int a, int b) { got.emplace_back(a, b); });
-        const std::size_t visits = got.size();
-        std::sort(got.begin(), got.end());
-        EXPECT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end()) << "duplicate";
-        EXPECT_EQ(got.size(), visits);
-        const auto want = meeting_pairs(lo, hi, split, selected);
-        ASSERT_GT(want.size(), 20u);
-        EXPECT_EQ(got, want) << "sparse " << sparse << " split " << split << " selected "
-                             << (selected != nullptr);
-        // A selection keeps the grid near the selected boxes: fewer entries.
-        if (selected) {
-          EXPECT_LT(grid.entries(), SpatialHash(lo, hi, cell).entries());
+      for (const int* keyed : keyings)
+        for (int split : {0, 150}) {
+          const SpatialHash grid(lo, hi, cell, selected, keyed);
+          std::vector<std::pair<int, int>> got;
+          for (std::size_t k = 0; k < grid.occupied_cells(); ++k)
+            grid.cell_pairs(k, selected, split, [&](int a, int b) { got.emplace_back(a, b); });
+          const std::size_t visits = got.size();
+          std::sort(got.begin(), got.end());
+          EXPECT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end()) << "duplicate";
+          EXPECT_EQ(got.size(), visits);
+          const auto want = meeting_pairs(lo, hi, split, selected, keyed);
+          ASSERT_GT(want.size(), 20u);
+          EXPECT_EQ(got, want) << "kind " << kind << " split " << split << " selected "
+                               << (selected != nullptr) << " keys " << (keyed != nullptr);
+          // A selection keeps the grid near the selected boxes: fewer entries
+          // (the crowded grid's 8 cells all hold one).
+          if (selected && !crowded) {
+            EXPECT_LT(grid.entries(), SpatialHash(lo, hi, cell).entries());
+          }
         }
-      }
   }
 }
 
