@@ -83,24 +83,13 @@ double refresh_boxes(const Cells& cells, const Points& p, const char* changed, d
   return extent_sum;
 }
 
-// hits: the indices c < n of the active entries of scratch (PairForce or
-// EdgePairForce), ordered by their pair index, the order the forces are
-// summed in whatever the thread count.
-template <class PairResult>
-void active_in_pair_order(const std::vector<PairResult>& scratch, std::size_t n,
-                          std::vector<int>& hits) {
+// hits: the indices c < n with active[c] set, ascending: the pairs' order
+// (the packed arrays are in pair order), the order the forces are summed in
+// whatever the thread count.
+void active_in_pair_order(const std::vector<char>& active, std::size_t n, std::vector<int>& hits) {
   hits.clear();
   for (std::size_t c = 0; c < n; ++c)
-    if (scratch[c].active) hits.push_back(static_cast<int>(c));
-  std::sort(hits.begin(), hits.end(), [&](int l, int r) {
-    return scratch[static_cast<std::size_t>(l)].pair < scratch[static_cast<std::size_t>(r)].pair;
-  });
-}
-
-// The order of the pairs of add_forces' prefix: by anchor distance, then index.
-template <class Near>
-bool by_anchor_distance(const Near& l, const Near& r) {
-  return l.distance < r.distance || (l.distance == r.distance && l.pair < r.pair);
+    if (active[c]) hits.push_back(static_cast<int>(c));
 }
 
 // Cell width of the edge pairs' grid, in skins hs (or the mean edge box,
@@ -274,11 +263,9 @@ void Contact::rebuild(const Points& anchor) {
   for (int n : surface_nodes_) is_moved[static_cast<std::size_t>(n)] = 1;
   pair_node_.clear();
   pair_tri_.clear();
-  pair_anchor_distance_.clear();
   rest_gap_.clear();
   edge_first_.clear();
   edge_second_.clear();
-  edge_anchor_distance_.clear();
   pair_near_.clear();
   edge_near_.clear();
   anchor_ = anchor;
@@ -343,50 +330,20 @@ void Contact::update(const Points& x, const Points* v) {
 
 namespace {
 
-// Merges the kept entries of `near` (those whose pair has a new index in
-// remap, >= 0; already in (distance, index) order, which the monotone
-// remap keeps) with `fresh` (sorted by the same key) into near: the order
-// a sort of all of them gives.
-template <class Near, class Less>
-void merge_near(std::vector<Near>& near, const std::vector<int>& remap, std::vector<Near>& fresh,
-                Less less) {
-  std::size_t k = 0;
-  for (const Near& p : near) {
-    const int to = remap[static_cast<std::size_t>(p.pair)];
-    if (to < 0) continue;
-    near[k] = p;
-    near[k].pair = to;
-    ++k;
-  }
-  near.resize(k);
-  std::sort(fresh.begin(), fresh.end(), less);
-  std::vector<Near> out(near.size() + fresh.size());
-  std::merge(near.begin(), near.end(), fresh.begin(), fresh.end(), out.begin(), less);
-  near.swap(out);
-}
-
 // The lists after an update, in pair order: walks the entries k < n that
 // stay (not dropped(k)) and the nfresh new ones (sorted in the same order;
 // fresh_before(f, k): new entry f comes before entry k) together, calling
-// keep(k) or add(f) for each in turn. Returns the new index of every entry
-// that stayed, -1 for a dropped one.
+// keep(k) or add(f) for each in turn.
 template <class Dropped, class FreshBefore, class Keep, class Add>
-std::vector<int> merge_in_pair_order(std::size_t n, std::size_t nfresh, Dropped dropped,
-                                     FreshBefore fresh_before, Keep keep, Add add) {
-  std::vector<int> remap(n, -1);
+void merge_in_pair_order(std::size_t n, std::size_t nfresh, Dropped dropped,
+                         FreshBefore fresh_before, Keep keep, Add add) {
   std::size_t f = 0;
-  int out = 0;
   for (std::size_t k = 0; k < n; ++k) {
     if (dropped(k)) continue;
-    while (f < nfresh && fresh_before(f, k)) {
-      add(f++);
-      ++out;
-    }
+    while (f < nfresh && fresh_before(f, k)) add(f++);
     keep(k);
-    remap[k] = out++;
   }
   while (f < nfresh) add(f++);
-  return remap;
 }
 
 }  // namespace
@@ -487,14 +444,13 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
   // new ones in (node, triangle) order.
   const std::size_t np = pair_node_.size();
   std::vector<int> node, tri;
-  std::vector<double> dist, gap;
+  std::vector<double> gap;
+  std::vector<NearPair> near;
   node.reserve(np + fresh.size());
   tri.reserve(np + fresh.size());
-  dist.reserve(np + fresh.size());
   gap.reserve(np + fresh.size());
-  std::vector<NearPair> near_fresh;
-  near_fresh.reserve(fresh.size());
-  const std::vector<int> remap = merge_in_pair_order(
+  near.reserve(np + fresh.size());
+  merge_in_pair_order(
       np, fresh.size(),
       [&](std::size_t k) {
         return moved_node(pair_node_[k]) || tri_moved[static_cast<std::size_t>(pair_tri_[k])];
@@ -503,9 +459,9 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
         return fresh[f] < Fresh{pair_node_[k], pair_tri_[k], 0.0};
       },
       [&](std::size_t k) {
+        near.push_back(pair_near_[k]);
         node.push_back(pair_node_[k]);
         tri.push_back(pair_tri_[k]);
-        dist.push_back(pair_anchor_distance_[k]);
         gap.push_back(rest_gap_[k]);
       },
       [&](std::size_t f) {
@@ -517,19 +473,16 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
         const auto it =
             std::lower_bound(rest_pairs_.begin(), rest_pairs_.end(), RestPair{q.node, q.tri, 0.0});
         if (it != rest_pairs_.end() && it->node == q.node && it->tri == q.tri) g = it->distance;
-        near_fresh.push_back({q.distance,
-                              static_cast<int>(node.size()),
-                              {q.node, faces_(q.tri, 0), faces_(q.tri, 1), faces_(q.tri, 2)}});
+        near.push_back(
+            {q.distance, {q.node, faces_(q.tri, 0), faces_(q.tri, 1), faces_(q.tri, 2)}});
         node.push_back(q.node);
         tri.push_back(q.tri);
-        dist.push_back(q.distance);
         gap.push_back(g);
       });
   pair_node_.swap(node);
   pair_tri_.swap(tri);
-  pair_anchor_distance_.swap(dist);
   rest_gap_.swap(gap);
-  merge_near(pair_near_, remap, near_fresh, by_anchor_distance<NearPair>);
+  pair_near_.swap(near);
 }
 
 void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& is_moved) {
@@ -607,13 +560,11 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
 
   const std::size_t np = edge_first_.size();
   std::vector<int> first, second;
-  std::vector<double> dist;
+  std::vector<NearPair> near;
   first.reserve(np + fresh.size());
   second.reserve(np + fresh.size());
-  dist.reserve(np + fresh.size());
-  std::vector<NearPair> near_fresh;
-  near_fresh.reserve(fresh.size());
-  const std::vector<int> remap = merge_in_pair_order(
+  near.reserve(np + fresh.size());
+  merge_in_pair_order(
       np, fresh.size(),
       [&](std::size_t k) {
         return edge_moved[static_cast<std::size_t>(edge_first_[k])] ||
@@ -623,31 +574,21 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
         return fresh[f] < Fresh{edge_first_[k], edge_second_[k], 0.0};
       },
       [&](std::size_t k) {
+        near.push_back(edge_near_[k]);
         first.push_back(edge_first_[k]);
         second.push_back(edge_second_[k]);
-        dist.push_back(edge_anchor_distance_[k]);
       },
       [&](std::size_t f) {
         const Fresh& q = fresh[f];
-        near_fresh.push_back(
+        near.push_back(
             {q.distance,
-             static_cast<int>(first.size()),
              {edges_(q.first, 0), edges_(q.first, 1), edges_(q.second, 0), edges_(q.second, 1)}});
         first.push_back(q.first);
         second.push_back(q.second);
-        dist.push_back(q.distance);
       });
   edge_first_.swap(first);
   edge_second_.swap(second);
-  edge_anchor_distance_.swap(dist);
-  merge_near(edge_near_, remap, near_fresh, by_anchor_distance<NearPair>);
-}
-
-std::size_t Contact::near_prefix(const std::vector<NearPair>& near, double distance) {
-  return static_cast<std::size_t>(
-      std::upper_bound(near.begin(), near.end(), distance,
-                       [](double d, const NearPair& p) { return d < p.distance; }) -
-      near.begin());
+  edge_near_.swap(near);
 }
 
 void Contact::add_forces(const Points& x, Points& f) const {
@@ -722,30 +663,36 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
   // distance at the anchor less the movement of its nodes since (the closest
   // points are convex combinations of the nodes). So only the pairs whose
   // anchor distance is below the contact distance plus twice the largest
-  // movement of any node can act: a prefix of the pairs sorted by anchor
-  // distance, short between rebuilds; inside it each pair is tested with its
-  // own nodes' movement before its distance is computed. The pairs left out
-  // would have been inactive, and the active ones are summed in pair order
-  // as before, so the forces are the same bytes. kSkipMargin absorbs the
-  // rounding of the distances.
+  // movement of any node can act (read in order from the packed pair
+  // records, in pair order: on a 2M-tet brain two thirds of the pairs pass
+  // it late between updates, and their nodes' movements are then read
+  // nearly in order too, where an order by anchor distance read them at
+  // random); each of those is tested with its own nodes' movement before its
+  // distance is computed. The pairs left out would have been inactive, and
+  // the active ones are summed in pair order as before, so the forces are
+  // the same bytes. kSkipMargin absorbs the rounding of the distances. Only
+  // the active pairs' results are written (a flag per pair besides).
   const double skip_nt = hc_ + kSkipMargin * a_, skip_edge = edge_gap() + kSkipMargin * a_;
   std::vector<int>& hits = hit_scratch_;
 
-  const std::size_t nc = near_prefix(pair_near_, skip_nt + 2.0 * moved_max);
-  // Scratch kept between calls: every entry is written below before it is read.
+  std::vector<char>& act = active_scratch_;
+  const double reach = 2.0 * moved_max;
+  const std::size_t nc = pair_near_.size();
+  // Scratch kept between calls: a result is written, and read, only where
+  // its flag is set.
   std::vector<PairForce>& pf = pair_scratch_;
   if (pf.size() < nc) pf.resize(nc);
+  if (act.size() < std::max(nc, edge_near_.size())) act.resize(std::max(nc, edge_near_.size()));
   const std::ptrdiff_t npc = static_cast<std::ptrdiff_t>(nc);
 #pragma omp parallel for schedule(static) if (npc > kMinParallel)
   for (std::ptrdiff_t c = 0; c < npc; ++c) {
-    PairForce& r = pf[static_cast<std::size_t>(c)];
     const NearPair& p = pair_near_[static_cast<std::size_t>(c)];
-    r.pair = p.pair;
-    r.active = false;
+    act[static_cast<std::size_t>(c)] = 0;
+    if (p.distance - reach > skip_nt) continue;
     const int n = p.nodes[0], va = p.nodes[1], vb = p.nodes[2], vc = p.nodes[3];
     if (p.distance - (moved[n] + std::max({moved[va], moved[vb], moved[vc]})) > skip_nt) continue;
     const PairLaw law = pair_law(row3(x, n), row3(x, va), row3(x, vb), row3(x, vc),
-                                 rest_gap_[static_cast<std::size_t>(p.pair)]);
+                                 rest_gap_[static_cast<std::size_t>(c)]);
     if (!law.active) continue;
     double stiffness = scale;
     if (mass) {
@@ -755,19 +702,20 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
                            law.cp.v * law.cp.v / mass[vb] + law.cp.w * law.cp.w / mass[vc];
       stiffness = scale * std::min(1.0, 1.0 / (inv_m * reference_mass));
     }
+    PairForce& r = pf[static_cast<std::size_t>(c)];
     r.f = stiffness * law.depth * law.dir;
     r.u = law.cp.u;
     r.v = law.cp.v;
     r.w = law.cp.w;
-    r.active = true;
+    act[static_cast<std::size_t>(c)] = 1;
   }
   // Fixed sequential order, that of the pairs: the sums do not depend on the
   // thread count.
-  active_in_pair_order(pf, nc, hits);
+  active_in_pair_order(act, nc, hits);
   for (int c : hits) {
     const PairForce& r = pf[static_cast<std::size_t>(c)];
-    const int t = pair_tri_[static_cast<std::size_t>(r.pair)];
-    f.row(pair_node_[static_cast<std::size_t>(r.pair)]) += r.f.transpose();
+    const int t = pair_tri_[static_cast<std::size_t>(c)];
+    f.row(pair_node_[static_cast<std::size_t>(c)]) += r.f.transpose();
     f.row(faces_(t, 0)) -= r.u * r.f.transpose();
     f.row(faces_(t, 1)) -= r.v * r.f.transpose();
     f.row(faces_(t, 2)) -= r.w * r.f.transpose();
@@ -775,20 +723,19 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
 
   // Edge-edge pairs: the same law between the closest points of two edges,
   // the force split linearly over their end nodes (docs/design.md section 4.7).
-  const std::size_t nce = near_prefix(edge_near_, skip_edge + 2.0 * moved_max);
+  const std::size_t nce = edge_near_.size();
   std::vector<EdgePairForce>& ef = edge_scratch_;
   if (ef.size() < nce) ef.resize(nce);
   const std::ptrdiff_t nec = static_cast<std::ptrdiff_t>(nce);
 #pragma omp parallel for schedule(static) if (nec > kMinParallel)
   for (std::ptrdiff_t c = 0; c < nec; ++c) {
-    EdgePairForce& r = ef[static_cast<std::size_t>(c)];
     const NearPair& p = edge_near_[static_cast<std::size_t>(c)];
-    r.pair = p.pair;
-    r.active = false;
+    act[static_cast<std::size_t>(c)] = 0;
+    if (p.distance - reach > skip_edge) continue;
     const double edges_moved = std::max(moved[p.nodes[0]], moved[p.nodes[1]]) +
                                std::max(moved[p.nodes[2]], moved[p.nodes[3]]);
     if (p.distance - edges_moved > skip_edge) continue;
-    const std::size_t k = static_cast<std::size_t>(p.pair);
+    const std::size_t k = static_cast<std::size_t>(c);
     const int i = edge_first_[k], e = edge_second_[k];
     const EdgeLaw law = edge_law(x, i, e);
     if (!law.active) continue;
@@ -799,16 +746,17 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
                            (1 - t) * (1 - t) / mass[edges_(e, 0)] + t * t / mass[edges_(e, 1)];
       stiffness = scale * std::min(1.0, 1.0 / (inv_m * reference_mass));
     }
+    EdgePairForce& r = ef[static_cast<std::size_t>(c)];
     r.f = stiffness * law.depth * law.dir;
     r.s = law.sc.s;
     r.t = law.sc.t;
-    r.active = true;
+    act[static_cast<std::size_t>(c)] = 1;
   }
-  active_in_pair_order(ef, nce, hits);
+  active_in_pair_order(act, nce, hits);
   for (int c : hits) {
     const EdgePairForce& r = ef[static_cast<std::size_t>(c)];
-    const int i = edge_first_[static_cast<std::size_t>(r.pair)],
-              e = edge_second_[static_cast<std::size_t>(r.pair)];
+    const int i = edge_first_[static_cast<std::size_t>(c)],
+              e = edge_second_[static_cast<std::size_t>(c)];
     f.row(edges_(i, 0)) += (1 - r.s) * r.f.transpose();
     f.row(edges_(i, 1)) += r.s * r.f.transpose();
     f.row(edges_(e, 0)) -= (1 - r.t) * r.f.transpose();

@@ -223,12 +223,11 @@ class Contact {
   // pairs), and their maximum in moved_max_. Returns moved_scratch_.
   const std::vector<double>& moved_since_anchor(const Points& x) const;
   // A listed pair with what the skip test of add_forces reads, packed so that
-  // the test scans memory in order: its distance at the anchor, its index,
-  // and its nodes (node-triangle: node, then the triangle's three; edge pair:
-  // the first edge's two, then the second's).
+  // the test scans memory in order: its distance at the anchor and its nodes
+  // (node-triangle: node, then the triangle's three; edge pair: the first
+  // edge's two, then the second's).
   struct NearPair {
     double distance;
-    int pair;
     int nodes[4];
   };
   // Node-triangle pair closer than hc in the reference positions, and its
@@ -242,20 +241,14 @@ class Contact {
   };
   // Fills rest_pairs_ and rest_edge_pairs_ from reference_ (constructor).
   void find_rest_pairs();
-  // Number of entries of near (sorted by distance) with distance <= d.
-  static std::size_t near_prefix(const std::vector<NearPair>& near, double d);
   struct PairForce {
     Eigen::Vector3d f;  // force on the node; the triangle gets -f split by u, v, w
     double u, v, w;
-    int pair;  // index of the node-triangle pair
-    bool active;
   };
   // Force on the first edge, split (1 - s, s); the second gets -f by (1 - t, t).
   struct EdgePairForce {
     Eigen::Vector3d f;
     double s, t;
-    int pair;  // index of the edge pair
-    bool active;
   };
 
   Tris faces_;
@@ -270,10 +263,8 @@ class Contact {
   Points anchor_;
   std::vector<int> pair_node_, pair_tri_;
   std::vector<double> rest_gap_;
-  std::vector<double> pair_anchor_distance_;  // per node-triangle pair: distance at the anchor
   Edges edges_;
   std::vector<int> edge_first_, edge_second_;
-  std::vector<double> edge_anchor_distance_;  // per edge pair: distance at the anchor
   // Per-call scratch of add_forces, kept so that a step allocates and zeroes
   // nothing (the edge pairs of a folded brain are megabytes): add_forces is
   // therefore not to be called concurrently on one Contact.
@@ -282,6 +273,7 @@ class Contact {
   mutable std::vector<double> moved_scratch_;
   mutable double moved_max_ = 0.0;
   mutable std::vector<int> hit_scratch_;
+  mutable std::vector<char> active_scratch_;  // per pair: its result written
   // The boxes at the anchors of the surface triangles (tri_boxes_) and
   // edges (edge_boxes_), kept between list events: an update recomputes
   // those with a re-anchored vertex only (the others' anchors, and so their
@@ -302,7 +294,8 @@ class Contact {
   // edges_, first < second) closer than edge_gap(), sorted.
   std::vector<RestPair> rest_pairs_;
   std::vector<std::pair<int, int>> rest_edge_pairs_;
-  // The pairs sorted by (anchor distance, index), for the prefix of add_forces.
+  // Per pair, in pair order: its anchor distance and nodes, for the skip
+  // test of add_forces.
   std::vector<NearPair> pair_near_, edge_near_;
   std::size_t reanchored_ = 0, rebuilds_ = 0, updates_ = 0;
 };
