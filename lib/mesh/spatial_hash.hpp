@@ -61,9 +61,10 @@ class SpatialHash {
   // pairs with at least one selected box. Pairs that share a key (the
   // constructor's keys) are left out. A cell of k boxes costs up to
   // k^2 / 2 box tests on k boxes (in the cache after the first row), where
-  // a query per box reads every box of the cells around its query box.
-  // The cells are independent (a parallel loop over k needs no
-  // locks); within one, visits are ordered by a, then b.
+  // a query per box reads every box of the cells around its query box;
+  // with a selection and split = 0, k_selected k. The cells are independent
+  // (a parallel loop over k needs no locks); within one, visits come in an
+  // order that depends on the input only.
   std::size_t occupied_cells() const { return occupied_.empty() ? 0 : occupied_.size() - 1; }
   template <class Visit>
   void cell_pairs(std::size_t k, const char* selected, int split, Visit&& visit) const;
@@ -205,17 +206,37 @@ void SpatialHash::cell_pairs(std::size_t k, const char* selected, int split, Vis
     k1[j] = keyed ? box_keys_[2 * static_cast<std::size_t>(box_[e0 + j]) + 1] : -2;
   }
   const std::size_t mk = m - e0;
-  for (std::size_t i = 0; i < mk; ++i) {
+  // Row i against the entries j in [j0, nk); want: sb[j] must be set (a
+  // row of an unselected box, which pairs only with selected ones).
+  auto row = [&](std::size_t i, std::size_t j0, bool want) {
     const double ax = lx[i], ay = ly[i], az = lz[i], bx = ux[i], by = uy[i], bz = uz[i];
     const unsigned fa = fb[i];
-    const std::uint8_t sa = sb[i];
+    const std::uint8_t sa = want ? 0 : 1;
     const int a0 = keyed ? k0[i] : -3, a1 = keyed ? k1[i] : -4;
-    const std::size_t j0 = split > 0 ? mk : i + 1;
     for (std::size_t j = j0; j < nk; ++j)
       pass[j] = static_cast<std::uint8_t>(
           ((sa | sb[j]) != 0) & (((fa | fb[j]) & 7u) == 7u) & (ax <= ux[j]) & (ay <= uy[j]) &
           (az <= uz[j]) & (lx[j] <= bx) & (ly[j] <= by) & (lz[j] <= bz) & (a0 != k0[j]) &
           (a0 != k1[j]) & (a1 != k0[j]) & (a1 != k1[j]));
+  };
+  if (selected != nullptr && split == 0) {
+    // A selection: only the rows of selected boxes, against every other box
+    // of the cell (a pair of two selected ones from the smaller index's row
+    // only): k_selected k tests instead of k^2 / 2, a few selected boxes
+    // in a cell of about fifteen. A pair (j, i), j < i, is visited as
+    // (box j, box i): the entries are ascending.
+    for (std::size_t i = 0; i < nk; ++i) {
+      if (!sb[i]) continue;
+      row(i, 0, false);
+      for (std::size_t j = 0; j < nk; ++j)
+        if (pass[j] && j != i && (j > i || !sb[j]))
+          j < i ? visit(box_[e0 + j], box_[e0 + i]) : visit(box_[e0 + i], box_[e0 + j]);
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < mk; ++i) {
+    const std::size_t j0 = split > 0 ? mk : i + 1;
+    row(i, j0, !sb[i]);
     for (std::size_t j = j0; j < nk; ++j)
       if (pass[j]) visit(box_[e0 + i], box_[e0 + j]);
   }
