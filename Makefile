@@ -61,7 +61,7 @@ DEMO_LIB_ORDER = $(foreach f,$(DEMO_SLOW_SRC),$(filter $(f),$(DEMO_LIB_SRC))) $(
 # (user + sys, the figure that stays put on a loaded machine).
 timed = /usr/bin/time -f "[demo] $(1): %e s wall, %U s user + %S s sys CPU"
 
-.PHONY: all tools tests-build test bench demo demo-tools demo-results paper deps clean format check-layers
+.PHONY: all tools tests-build test bench bench-ci demo demo-tools demo-results paper deps clean format check-layers
 .DELETE_ON_ERROR:
 # The objects of tools, tests and benchmarks are built by chained pattern
 # rules, which make would otherwise treat as intermediate and delete after
@@ -132,6 +132,12 @@ bench:
 	@scripts/deps.sh
 	@$(MAKE) --no-print-directory -j$(JOBS) $(BINS) $(BENCHES)
 	@BUILD=$(BUILD) tests/bench/run.sh
+
+# Figures for CI's log (tests/bench/ci_figures.sh): a measurement, not a test.
+bench-ci:
+	@scripts/deps.sh
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/bench/bench_grow
+	@BUILD=$(BUILD) tests/bench/ci_figures.sh
 
 # Only the tools the demo runs, from their own archive (see DEMO_TOOLS).
 demo-tools:
