@@ -5,6 +5,7 @@
 #include "spectral/eigen_solve.hpp"
 #include "spectral/arpack_blas.hpp"
 #include "spectral/lanczos.hpp"
+#include "spectral/ritz_pairs.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
@@ -140,9 +141,10 @@ struct AlignedBuffer {
 // Householder reflectors to the whole n by ncv Lanczos basis one at a time
 // (memory bound, the largest cost on big meshes); one blocked product
 // V * S gives the same vectors, followed by dseupd's purification step for
-// shift-invert (z += r s_ncv / theta, one step of inverse iteration).
-void arpack_run(const Factor& f, const SparseMatrixd& B, int nev, int ncv, int maxit, double tol,
-                double* values, double* vectors, RunStatus& st) {
+// shift-invert (z += r s_ncv / theta, one step of inverse iteration), and
+// Rayleigh quotients as eigenvalues (spectral/ritz_pairs).
+void arpack_run(const Factor& f, const SparseMatrixd& L, const SparseMatrixd& B, int nev, int ncv,
+                int maxit, double tol, double* values, double* vectors, RunStatus& st) {
   const int n = static_cast<int>(B.rows());
   int ido = 0, info = 1;
   const int lworkl = ncv * (ncv + 8);
@@ -204,27 +206,8 @@ void arpack_run(const Factor& f, const SparseMatrixd& B, int nev, int ncv, int m
     st.nconv = 0;
     return;
   }
-  const Eigen::VectorXd& theta = es.eigenvalues();
-  // Wanted: the nev largest |theta| (nearest sigma), then ascending lambda.
-  std::vector<int> order(static_cast<std::size_t>(ncv));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return std::abs(theta[a]) > std::abs(theta[b]); });
-  order.resize(static_cast<std::size_t>(nev));
-  auto lambda_of = [&](int j) { return f.sigma + 1.0 / theta[j]; };
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return lambda_of(a) < lambda_of(b); });
-  Eigen::MatrixXd S(ncv, nev);
-  Eigen::VectorXd w(nev);
-  for (int k = 0; k < nev; ++k) {
-    S.col(k) = es.eigenvectors().col(order[k]);
-    values[k] = lambda_of(order[k]);
-    w[k] = S(ncv - 1, k) / theta[order[k]];
-  }
-  Eigen::Map<const Eigen::MatrixXd> V(v.p, n, ncv);
-  Eigen::Map<Eigen::MatrixXd> Z(vectors, n, nev);
-  Z.noalias() = V * S;
-  Z.noalias() += Eigen::Map<const Eigen::VectorXd>(resid.p, n) * w.transpose();
+  ritz_pairs(es.eigenvalues(), es.eigenvectors(), Eigen::Map<const Eigen::MatrixXd>(v.p, n, ncv),
+             resid.p, 1.0, L, B, nev, values, vectors);
   st.ritz_cpu = thread_cpu() - t_ritz;
 }
 
@@ -345,7 +328,7 @@ void execute_runs(std::vector<RunSpec>& runs, const SparseMatrixd& L, const Spar
       nr, workers,
       [&](int k) {
         if (opt.method == LanczosMethod::arpack)
-          arpack_run(*runs[k].factor, B, runs[k].nev, runs[k].ncv, maxit, tol, values_of(k),
+          arpack_run(*runs[k].factor, L, B, runs[k].nev, runs[k].ncv, maxit, tol, values_of(k),
                      vectors_of(k), status[k]);
         else
           unrestarted_run(*runs[k].factor, L, B, runs[k].nev, opt.max_steps, tol, values_of(k),

@@ -3,6 +3,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
 #include "spectral/lanczos.hpp"
+#include "spectral/ritz_pairs.hpp"
 #include "spectral/start_vector.hpp"
 
 #include <Eigen/Core>
@@ -216,47 +217,13 @@ bool lanczos_run(const ShiftInvertProblem& p, const double* start, int nev, int 
   c.lanczos_cpu = thread_cpu() - t0 - t_solve;
   if (!done) return false;
 
-  // Ritz vectors Z = V S plus one step of inverse iteration (ARPACK's
-  // purification for shift-invert: z += r s_m / theta, r = beta_m q_m+1).
+  // Ritz pairs (spectral/ritz_pairs): the residual direction is q_m+1
+  // scaled by beta_m; nothing after a last block that ended (beta = 0, and
+  // column m was never written).
   const double tr = thread_cpu();
-  const Eigen::VectorXd& theta = es.eigenvalues();
-  auto lambda_of = [&](int i) { return p.sigma + 1.0 / theta[i]; };
-  std::stable_sort(wanted.begin(), wanted.end(),
-                   [&](int x, int y) { return lambda_of(x) < lambda_of(y); });
-  Eigen::MatrixXd S(m, nev);
-  Eigen::VectorXd pur(nev);
-  for (int k = 0; k < nev; ++k) {
-    const int i = wanted[static_cast<std::size_t>(k)];
-    S.col(k) = es.eigenvectors().col(i);
-    pur[k] = beta[m - 1] * S(m - 1, k) / theta[i];
-  }
-  Eigen::Map<Eigen::MatrixXd> out(vectors, n, nev);
-  out.noalias() = V.first(m) * S;
-  // (Nothing to add after a last block that ended: beta = 0, and column m
-  // was never written.)
-  if (beta[m - 1] != 0.0) out.noalias() += V.col(m) * pur.transpose();
-  // Eigenvalues as Rayleigh quotients z^T L z / z^T B z of the Ritz
-  // vectors, not sigma + 1/theta: T carries rounding of about eps |theta_max|
-  // (the solves' condition number), which moves lambda = sigma + 1/theta by
-  // eps |theta_max| / theta^2, 1e-7 relative for the far pairs of a shift
-  // 1e-12 from an eigenvalue; the quotient's error is the square of the
-  // vector's and sees L and B only. Near-equal values can swap: the pairs
-  // are sorted again.
-  Eigen::VectorXd Lz(n), Bz(n);
-  Eigen::VectorXd q(nev);
-  for (int k = 0; k < nev; ++k) {
-    Lz.noalias() = *p.L * out.col(k);
-    Bz.noalias() = *p.B * out.col(k);
-    q[k] = out.col(k).dot(Lz) / out.col(k).dot(Bz);
-  }
-  std::vector<int> order(static_cast<std::size_t>(nev));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return q[x] < q[y]; });
-  if (!std::is_sorted(q.begin(), q.end())) {
-    const Eigen::MatrixXd Z = out;
-    for (int k = 0; k < nev; ++k) out.col(k) = Z.col(order[static_cast<std::size_t>(k)]);
-  }
-  for (int k = 0; k < nev; ++k) values[k] = q[order[static_cast<std::size_t>(k)]];
+  ritz_pairs(es.eigenvalues(), es.eigenvectors(), V.first(m),
+             beta[m - 1] != 0.0 ? V.col(m).data() : nullptr, beta[m - 1], *p.L, *p.B, nev, values,
+             vectors);
   c.ritz_cpu = thread_cpu() - tr;
   return true;
 }
