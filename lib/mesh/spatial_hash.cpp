@@ -126,6 +126,7 @@ SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell, const 
   if (ncells <= (std::int64_t{1} << 32)) {
     // Common case: (key, box) packed in one word sorts about twice as fast.
     std::vector<std::uint64_t> entry;
+    if (!selected) entry.reserve(total);
     each_entry([&](std::int64_t key, int b, unsigned) {
       entry.push_back(static_cast<std::uint64_t>(key) << 32 | static_cast<std::uint32_t>(b));
     });
@@ -135,6 +136,7 @@ SpatialHash::SpatialHash(const Points& lo, const Points& hi, double cell, const 
       push(static_cast<std::int64_t>(entry[e] >> 32), static_cast<int>(entry[e] & 0xffffffffu), e);
   } else {
     std::vector<std::pair<std::int64_t, int>> entry;
+    if (!selected) entry.reserve(total);
     each_entry([&](std::int64_t key, int b, unsigned) { entry.emplace_back(key, b); });
     std::sort(entry.begin(), entry.end());
     box_.resize(entry.size());

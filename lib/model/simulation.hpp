@@ -106,9 +106,9 @@ class Simulation {
   // Proximity-list work of the contact so far (zeros without contact):
   // full rebuilds, partial updates and the surface nodes re-anchored by
   // either (Contact::update), and the wall seconds of the steps' contact
-  // work (list checks, rebuilds and updates, pair forces; a steady clock
-  // around them in every force evaluation, not in the constructor's
-  // restart rebuild).
+  // work (list checks, rebuilds and updates, the node masses the pair
+  // stiffness needs, pair forces; a steady clock around them in every force
+  // evaluation, not in the constructor's restart rebuild).
   struct ContactCounts {
     std::size_t rebuilds = 0, updates = 0, reanchored_nodes = 0;
     double wall_s = 0.0;
