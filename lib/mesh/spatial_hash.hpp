@@ -51,23 +51,21 @@ class SpatialHash {
   template <class Visit>
   void query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d& qhi, Visit&& visit) const;
 
-  // The join: over k < occupied_cells(), cell_pairs(k, selected, split,
-  // visit) calls visit(a, b), a < b, exactly once for every pair of boxes
-  // that meet (closed boxes, as for query), in the lowest cell the two share
+  // The join: over k < occupied_cells(), cell_pairs(k, selected, visit)
+  // calls visit(a, b), a < b, exactly once for every pair of boxes that
+  // meet (closed boxes, as for query), in the lowest cell the two share
   // (along each axis the first cell of one of them), and for no other pair.
-  // split = 0: all such pairs (the boxes with themselves); split > 0: only
-  // those with a < split <= b (the boxes below split against the others).
   // selected: null, or the flags the grid was built with, and then only the
   // pairs with at least one selected box. Pairs that share a key (the
   // constructor's keys) are left out. A cell of k boxes costs up to
   // k^2 / 2 box tests on k boxes (in the cache after the first row), where
   // a query per box reads every box of the cells around its query box;
-  // with a selection and split = 0, k_selected k. The cells are independent
-  // (a parallel loop over k needs no locks); within one, visits come in an
-  // order that depends on the input only.
+  // with a selection, k_selected k. The cells are independent (a parallel
+  // loop over k needs no locks); within one, visits come in an order that
+  // depends on the input only.
   std::size_t occupied_cells() const { return occupied_.empty() ? 0 : occupied_.size() - 1; }
   template <class Visit>
-  void cell_pairs(std::size_t k, const char* selected, int split, Visit&& visit) const;
+  void cell_pairs(std::size_t k, const char* selected, Visit&& visit) const;
 
   double cell() const { return cell_; }
   std::size_t entries() const { return box_.size(); }
@@ -149,43 +147,35 @@ void SpatialHash::query(const Eigen::RowVector3d& qlo, const Eigen::RowVector3d&
 }
 
 template <class Visit>
-void SpatialHash::cell_pairs(std::size_t k, const char* selected, int split, Visit&& visit) const {
+void SpatialHash::cell_pairs(std::size_t k, const char* selected, Visit&& visit) const {
   const std::size_t e0 = occupied_[k], e1 = occupied_[k + 1], nk = e1 - e0;
-  // A join of two sets: the cell's boxes below split are a prefix.
-  const std::size_t m =
-      split > 0 ? static_cast<std::size_t>(
-                      std::lower_bound(box_.begin() + static_cast<std::ptrdiff_t>(e0),
-                                       box_.begin() + static_cast<std::ptrdiff_t>(e1), split) -
-                      box_.begin())
-                : e1;
-  auto chosen = [&](std::uint8_t sa, unsigned fa, std::uint8_t sb, unsigned fb, const double* ca,
-                    const double* cb) {
-    // Without a selected box of the two, the pair does not count.
-    return ((sa | sb) != 0) & (((fa | fb) & 7u) == 7u) & (ca[0] <= cb[3]) & (ca[1] <= cb[4]) &
-           (ca[2] <= cb[5]) & (cb[0] <= ca[3]) & (cb[1] <= ca[4]) & (cb[2] <= ca[5]);
-  };
   auto corner = [&](std::size_t e) { return &corner_[6 * static_cast<std::size_t>(box_[e])]; };
   auto sel = [&](std::size_t e) -> std::uint8_t {
     return selected == nullptr || selected[box_[e]] != 0;
   };
   constexpr std::size_t kJoinCell = 256;
-  auto shared = [&](std::size_t i, std::size_t j) {
-    if (box_keys_.empty()) return false;
-    const int* a = &box_keys_[2 * static_cast<std::size_t>(box_[i])];
-    const int* b = &box_keys_[2 * static_cast<std::size_t>(box_[j])];
-    return a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1];
-  };
   if (nk > kJoinCell) {  // a crowded cell: pair by pair
-    for (std::size_t i = e0; i < m; ++i)
-      for (std::size_t j = split > 0 ? m : i + 1; j < e1; ++j)
-        if (chosen(sel(i), first_[i], sel(j), first_[j], corner(i), corner(j)) && !shared(i, j))
+    auto shared = [&](std::size_t i, std::size_t j) {
+      if (box_keys_.empty()) return false;
+      const int* a = &box_keys_[2 * static_cast<std::size_t>(box_[i])];
+      const int* b = &box_keys_[2 * static_cast<std::size_t>(box_[j])];
+      return a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1];
+    };
+    for (std::size_t i = e0; i < e1; ++i)
+      for (std::size_t j = i + 1; j < e1; ++j) {
+        const double *ca = corner(i), *cb = corner(j);
+        // Without a selected box of the two, the pair does not count.
+        if ((sel(i) | sel(j)) && ((first_[i] | first_[j]) & 7u) == 7u && ca[0] <= cb[3] &&
+            ca[1] <= cb[4] && ca[2] <= cb[5] && cb[0] <= ca[3] && cb[1] <= ca[4] &&
+            cb[2] <= ca[5] && !shared(i, j))
           visit(box_[i], box_[j]);
+      }
     return;
   }
   // The cell's boxes gathered into columns (corners, first-cell bits,
-  // selection): the test of one box against the rest of the cell is then
-  // a loop the compiler vectorises (AVX2 or AVX-512, whichever the build
-  // targets), and the pairs that pass are visited in order.
+  // selection, keys): the test of one box against the rest of the cell is
+  // then a loop the compiler vectorises (AVX2 or AVX-512, whichever the
+  // build targets), and the pairs that pass are visited in order.
   alignas(64) double lx[kJoinCell], ly[kJoinCell], lz[kJoinCell], ux[kJoinCell], uy[kJoinCell],
       uz[kJoinCell];
   alignas(64) std::uint8_t fb[kJoinCell], sb[kJoinCell], pass[kJoinCell];
@@ -205,21 +195,20 @@ void SpatialHash::cell_pairs(std::size_t k, const char* selected, int split, Vis
     k0[j] = keyed ? box_keys_[2 * static_cast<std::size_t>(box_[e0 + j])] : -1;
     k1[j] = keyed ? box_keys_[2 * static_cast<std::size_t>(box_[e0 + j]) + 1] : -2;
   }
-  const std::size_t mk = m - e0;
-  // Row i against the entries j in [j0, nk); want: sb[j] must be set (a
-  // row of an unselected box, which pairs only with selected ones).
-  auto row = [&](std::size_t i, std::size_t j0, bool want) {
+  // Row i against the entries j in [j0, nk) (the row's box counts as
+  // selected: rows are run for selected boxes only when there is a
+  // selection).
+  auto row = [&](std::size_t i, std::size_t j0) {
     const double ax = lx[i], ay = ly[i], az = lz[i], bx = ux[i], by = uy[i], bz = uz[i];
     const unsigned fa = fb[i];
-    const std::uint8_t sa = want ? 0 : 1;
     const int a0 = keyed ? k0[i] : -3, a1 = keyed ? k1[i] : -4;
     for (std::size_t j = j0; j < nk; ++j)
-      pass[j] = static_cast<std::uint8_t>(
-          ((sa | sb[j]) != 0) & (((fa | fb[j]) & 7u) == 7u) & (ax <= ux[j]) & (ay <= uy[j]) &
-          (az <= uz[j]) & (lx[j] <= bx) & (ly[j] <= by) & (lz[j] <= bz) & (a0 != k0[j]) &
-          (a0 != k1[j]) & (a1 != k0[j]) & (a1 != k1[j]));
+      pass[j] =
+          static_cast<std::uint8_t>((((fa | fb[j]) & 7u) == 7u) & (ax <= ux[j]) & (ay <= uy[j]) &
+                                    (az <= uz[j]) & (lx[j] <= bx) & (ly[j] <= by) & (lz[j] <= bz) &
+                                    (a0 != k0[j]) & (a0 != k1[j]) & (a1 != k0[j]) & (a1 != k1[j]));
   };
-  if (selected != nullptr && split == 0) {
+  if (selected != nullptr) {
     // A selection: only the rows of selected boxes, against every other box
     // of the cell (a pair of two selected ones from the smaller index's row
     // only): k_selected k tests instead of k^2 / 2, a few selected boxes
@@ -227,17 +216,16 @@ void SpatialHash::cell_pairs(std::size_t k, const char* selected, int split, Vis
     // (box j, box i): the entries are ascending.
     for (std::size_t i = 0; i < nk; ++i) {
       if (!sb[i]) continue;
-      row(i, 0, false);
+      row(i, 0);
       for (std::size_t j = 0; j < nk; ++j)
         if (pass[j] && j != i && (j > i || !sb[j]))
           j < i ? visit(box_[e0 + j], box_[e0 + i]) : visit(box_[e0 + i], box_[e0 + j]);
     }
     return;
   }
-  for (std::size_t i = 0; i < mk; ++i) {
-    const std::size_t j0 = split > 0 ? mk : i + 1;
-    row(i, j0, !sb[i]);
-    for (std::size_t j = j0; j < nk; ++j)
+  for (std::size_t i = 0; i < nk; ++i) {
+    row(i, i + 1);
+    for (std::size_t j = i + 1; j < nk; ++j)
       if (pass[j]) visit(box_[e0 + i], box_[e0 + j]);
   }
 }

@@ -551,7 +551,7 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
     std::vector<Fresh> mine;
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::ptrdiff_t k = 0; k < nk; ++k)
-      grid.cell_pairs(static_cast<std::size_t>(k), selected, 0,
+      grid.cell_pairs(static_cast<std::size_t>(k), selected,
                       [&](int i, int e) { test(i, e, mine); });
 #pragma omp critical
     fresh.insert(fresh.end(), mine.begin(), mine.end());

@@ -167,15 +167,14 @@ TEST(SpatialHash, CrowdedCellsReportEveryMeetingBox) {
 }
 
 namespace {
-// Every pair (a, b), a < b, of boxes that meet, by brute force; split > 0:
-// only a < split <= b; selected: only pairs with a selected box.
+// Every pair (a, b), a < b, of boxes that meet, by brute force; selected:
+// only pairs with a selected box.
 // keys: only pairs sharing no key.
-std::vector<std::pair<int, int>> meeting_pairs(const Points& lo, const Points& hi, int split,
+std::vector<std::pair<int, int>> meeting_pairs(const Points& lo, const Points& hi,
                                                const char* selected, const int* keys) {
   std::vector<std::pair<int, int>> out;
   for (int a = 0; a < lo.rows(); ++a)
     for (int b = a + 1; b < lo.rows(); ++b) {
-      if (split > 0 && !(a < split && b >= split)) continue;
       if (selected && !selected[a] && !selected[b]) continue;
       if (keys && (keys[2 * a] == keys[2 * b] || keys[2 * a] == keys[2 * b + 1] ||
                    keys[2 * a + 1] == keys[2 * b] || keys[2 * a + 1] == keys[2 * b + 1]))
@@ -188,9 +187,8 @@ std::vector<std::pair<int, int>> meeting_pairs(const Points& lo, const Points& h
 }
 }  // namespace
 
-// The join against brute force: every meeting pair once and no other, for
-// the set with itself and two sets against each other, with and without a
-// selection (the grid then built near the selected boxes only), on a
+// The join against brute force: every meeting pair once and no other,
+// with and without keys and a selection (the grid then built near the selected boxes only), on a
 // dense grid, on a sparse one (one far box: 700^3 cells, mostly empty) and
 // on crowded cells (over 256 boxes: the pair-by-pair path).
 TEST(SpatialHash, CellPairsAreExactlyTheMeetingPairs) {
@@ -216,26 +214,25 @@ TEST(SpatialHash, CellPairsAreExactlyTheMeetingPairs) {
     const std::vector<const char*> selections = {nullptr, sel.data()};
     const std::vector<const int*> keyings = {nullptr, keys.data()};
     for (const char* selected : selections)
-      for (const int* keyed : keyings)
-        for (int split : {0, 150}) {
-          const SpatialHash grid(lo, hi, cell, selected, keyed);
-          std::vector<std::pair<int, int>> got;
-          for (std::size_t k = 0; k < grid.occupied_cells(); ++k)
-            grid.cell_pairs(k, selected, split, [&](int a, int b) { got.emplace_back(a, b); });
-          const std::size_t visits = got.size();
-          std::sort(got.begin(), got.end());
-          EXPECT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end()) << "duplicate";
-          EXPECT_EQ(got.size(), visits);
-          const auto want = meeting_pairs(lo, hi, split, selected, keyed);
-          ASSERT_GT(want.size(), 20u);
-          EXPECT_EQ(got, want) << "kind " << kind << " split " << split << " selected "
-                               << (selected != nullptr) << " keys " << (keyed != nullptr);
-          // A selection keeps the grid near the selected boxes: fewer entries
-          // (the crowded grid's 8 cells all hold one).
-          if (selected && !crowded) {
-            EXPECT_LT(grid.entries(), SpatialHash(lo, hi, cell).entries());
-          }
+      for (const int* keyed : keyings) {
+        const SpatialHash grid(lo, hi, cell, selected, keyed);
+        std::vector<std::pair<int, int>> got;
+        for (std::size_t k = 0; k < grid.occupied_cells(); ++k)
+          grid.cell_pairs(k, selected, [&](int a, int b) { got.emplace_back(a, b); });
+        const std::size_t visits = got.size();
+        std::sort(got.begin(), got.end());
+        EXPECT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end()) << "duplicate";
+        EXPECT_EQ(got.size(), visits);
+        const auto want = meeting_pairs(lo, hi, selected, keyed);
+        ASSERT_GT(want.size(), 20u);
+        EXPECT_EQ(got, want) << "kind " << kind << " selected " << (selected != nullptr) << " keys "
+                             << (keyed != nullptr);
+        // A selection keeps the grid near the selected boxes: fewer entries
+        // (the crowded grid's 8 cells all hold one).
+        if (selected && !crowded) {
+          EXPECT_LT(grid.entries(), SpatialHash(lo, hi, cell).entries());
         }
+      }
   }
 }
 
