@@ -134,6 +134,21 @@ Eigen::Vector3d row3(const Points& x, int i) {
   return x.row(i).transpose();
 }
 
+// Relative allowance of the separation test in add_forces for the single
+// precision of its direction: the stored direction's length is within
+// 1 + 1e-7 of 1 (rounding of each component by 2^-24), so a separation
+// along it above (1 + kDirectionSlack) times the contact distance is one
+// above the contact distance along the exact unit direction.
+constexpr double kDirectionSlack = 1e-6;
+
+// x_v . u for point v of x (#V x 3, row-major) and the single-precision
+// direction u.
+double along(const Points& x, int v, const float u[3]) {
+  const double* p = x.data() + 3 * static_cast<std::ptrdiff_t>(v);
+  return p[0] * static_cast<double>(u[0]) + p[1] * static_cast<double>(u[1]) +
+         p[2] * static_cast<double>(u[2]);
+}
+
 // hc: the given contact distance, or 0.2 a when it is 0 (Tallinen's).
 double resolved_hc(double a, double contact_distance) {
   return contact_distance > 0.0 ? contact_distance : 0.2 * a;
@@ -236,6 +251,11 @@ void Contact::find_rest_pairs() {
     });
   }
   std::sort(rest_edge_pairs_.begin(), rest_edge_pairs_.end());
+}
+
+void Contact::near_direction(const Eigen::Vector3d& d, double distance, float dir[3]) const {
+  const bool apart = distance > 1e-6 * hc_;
+  for (int k = 0; k < 3; ++k) dir[k] = apart ? static_cast<float>(d[k] / distance) : 0.0f;
 }
 
 void Contact::check_rows(const Points& m, const char* what) const {
@@ -374,22 +394,32 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
   // Pair (node, t) at the anchor: the box test, then the exact distance
   // (the same expressions whichever side of the pair asks).
   const std::vector<CellRecord>& tris = tri_boxes_.rec;
-  auto listed = [&](int node, int t, double& distance) {
+  // A pair found from one side: the other side's id, the anchor distance
+  // and direction.
+  struct Found {
+    int id;
+    double distance;
+    float dir[3];
+  };
+  auto listed = [&](int node, int t, std::vector<Found>& out, int id) {
     // Cheap tests before the exact distance, without branches (as for the
     // edge pairs): a triangle of the node's own, the box test.
     const CellRecord& c = tris[static_cast<std::size_t>(t)];
     const double* p = anchor.data() + 3 * node;
     bool skip = (c.v[0] == node) | (c.v[1] == node) | (c.v[2] == node);
     for (int k = 0; k < 3; ++k) skip |= (p[k] - c.hi[k] > hs) | (c.lo[k] - p[k] > hs);
-    if (skip) return false;
-    distance = point_triangle_distance(row3(anchor, node), row3(anchor, c.v[0]),
-                                       row3(anchor, c.v[1]), row3(anchor, c.v[2]))
-                   .distance;
-    return distance < hs;
+    if (skip) return;
+    const Eigen::Vector3d pn = row3(anchor, node);
+    const ClosestPoint cp = point_triangle_distance(pn, row3(anchor, c.v[0]), row3(anchor, c.v[1]),
+                                                    row3(anchor, c.v[2]));
+    if (!(cp.distance < hs)) return;
+    Found f{id, cp.distance, {}};
+    near_direction(pn - cp.point, cp.distance, f.dir);
+    out.push_back(f);
   };
-  // Per moved node: (triangle, distance) of all its pairs; per moved
-  // triangle: (node, distance) of its pairs with unmoved nodes.
-  std::vector<std::vector<std::pair<int, double>>> by_node(moved.size()), by_tri(moved_tris.size());
+  // Per moved node: the pairs with all triangles (id: the triangle); per
+  // moved triangle: those with unmoved nodes (id: the node).
+  std::vector<std::vector<Found>> by_node(moved.size()), by_tri(moved_tris.size());
   {
     const SpatialHash grid(lo, hi, cell);
     const std::ptrdiff_t nm = static_cast<std::ptrdiff_t>(moved.size());
@@ -398,10 +428,8 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
       const int node = moved[static_cast<std::size_t>(i)];
       const Eigen::RowVector3d p = anchor.row(node);
       auto& out = by_node[static_cast<std::size_t>(i)];
-      grid.query(p.array() - (hs + pad), p.array() + (hs + pad), [&](int t) {
-        double d;
-        if (listed(node, t, d)) out.emplace_back(t, d);
-      });
+      grid.query(p.array() - (hs + pad), p.array() + (hs + pad),
+                 [&](int t) { listed(node, t, out, t); });
     }
   }
   if (!all_moved) {
@@ -420,24 +448,23 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
       auto& out = by_tri[static_cast<std::size_t>(i)];
       points.query(lo.row(t).array() - (hs + pad), hi.row(t).array() + (hs + pad), [&](int k) {
         const int node = still[static_cast<std::size_t>(k)];
-        double d;
-        if (listed(node, t, d)) out.emplace_back(node, d);
+        listed(node, t, out, node);
       });
     }
   }
   // The new pairs, sorted by (node, triangle).
   struct Fresh {
     int node, tri;
-    double distance;
+    const Found* found;
     bool operator<(const Fresh& o) const {
       return node < o.node || (node == o.node && tri < o.tri);
     }
   };
   std::vector<Fresh> fresh;
   for (std::size_t i = 0; i < moved.size(); ++i)
-    for (const auto& [t, d] : by_node[i]) fresh.push_back({moved[i], t, d});
+    for (const Found& q : by_node[i]) fresh.push_back({moved[i], q.id, &q});
   for (std::size_t i = 0; i < moved_tris.size(); ++i)
-    for (const auto& [n, d] : by_tri[i]) fresh.push_back({n, moved_tris[i], d});
+    for (const Found& q : by_tri[i]) fresh.push_back({q.id, moved_tris[i], &q});
   std::sort(fresh.begin(), fresh.end());
 
   // Kept pairs (neither the node nor a vertex re-anchored) merged with the
@@ -456,7 +483,7 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
         return moved_node(pair_node_[k]) || tri_moved[static_cast<std::size_t>(pair_tri_[k])];
       },
       [&](std::size_t f, std::size_t k) {
-        return fresh[f] < Fresh{pair_node_[k], pair_tri_[k], 0.0};
+        return fresh[f] < Fresh{pair_node_[k], pair_tri_[k], nullptr};
       },
       [&](std::size_t k) {
         near.push_back(pair_near_[k]);
@@ -473,8 +500,9 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
         const auto it =
             std::lower_bound(rest_pairs_.begin(), rest_pairs_.end(), RestPair{q.node, q.tri, 0.0});
         if (it != rest_pairs_.end() && it->node == q.node && it->tri == q.tri) g = it->distance;
-        near.push_back(
-            {q.distance, {q.node, faces_(q.tri, 0), faces_(q.tri, 1), faces_(q.tri, 2)}});
+        near.push_back({q.found->distance,
+                        {q.node, faces_(q.tri, 0), faces_(q.tri, 1), faces_(q.tri, 2)},
+                        {q.found->dir[0], q.found->dir[1], q.found->dir[2]}});
         node.push_back(q.node);
         tri.push_back(q.tri);
         gap.push_back(g);
@@ -521,6 +549,7 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
   struct Fresh {
     int first, second;
     double distance;
+    float dir[3];
     bool operator<(const Fresh& o) const {
       return first < o.first || (first == o.first && second < o.second);
     }
@@ -542,7 +571,9 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
     // (docs/design.md section 4.7).
     if (std::binary_search(rest_edge_pairs_.begin(), rest_edge_pairs_.end(), std::make_pair(i, e)))
       return;
-    out.push_back({i, e, c.distance});
+    Fresh q{i, e, c.distance, {}};
+    near_direction(c.p1 - c.p2, c.distance, q.dir);
+    out.push_back(q);
   };
   std::vector<Fresh> fresh;
   const std::ptrdiff_t nk = static_cast<std::ptrdiff_t>(grid.occupied_cells());
@@ -571,7 +602,7 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
                edge_moved[static_cast<std::size_t>(edge_second_[k])];
       },
       [&](std::size_t f, std::size_t k) {
-        return fresh[f] < Fresh{edge_first_[k], edge_second_[k], 0.0};
+        return fresh[f] < Fresh{edge_first_[k], edge_second_[k], 0.0, {}};
       },
       [&](std::size_t k) {
         near.push_back(edge_near_[k]);
@@ -582,7 +613,8 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
         const Fresh& q = fresh[f];
         near.push_back(
             {q.distance,
-             {edges_(q.first, 0), edges_(q.first, 1), edges_(q.second, 0), edges_(q.second, 1)}});
+             {edges_(q.first, 0), edges_(q.first, 1), edges_(q.second, 0), edges_(q.second, 1)},
+             {q.dir[0], q.dir[1], q.dir[2]}});
         first.push_back(q.first);
         second.push_back(q.second);
       });
@@ -673,6 +705,8 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
   // the same bytes. kSkipMargin absorbs the rounding of the distances. Only
   // the active pairs' results are written (a flag per pair besides).
   const double skip_nt = hc_ + kSkipMargin * a_, skip_edge = edge_gap() + kSkipMargin * a_;
+  const double skip_dir_nt = (1.0 + kDirectionSlack) * skip_nt,
+               skip_dir_edge = (1.0 + kDirectionSlack) * skip_edge;
   std::vector<int>& hits = hit_scratch_;
 
   std::vector<char>& act = active_scratch_;
@@ -691,6 +725,13 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
     if (p.distance - reach > skip_nt) continue;
     const int n = p.nodes[0], va = p.nodes[1], vb = p.nodes[2], vc = p.nodes[3];
     if (p.distance - (moved[n] + std::max({moved[va], moved[vb], moved[vc]})) > skip_nt) continue;
+    // Separated along the anchor's direction (the node above the triangle's
+    // highest vertex by more than the contact distance): the distance is
+    // larger still. Leaves out two thirds of the pairs that come here.
+    if (along(x, n, p.dir) -
+            std::max({along(x, va, p.dir), along(x, vb, p.dir), along(x, vc, p.dir)}) >
+        skip_dir_nt)
+      continue;
     const PairLaw law = pair_law(row3(x, n), row3(x, va), row3(x, vb), row3(x, vc),
                                  rest_gap_[static_cast<std::size_t>(c)]);
     if (!law.active) continue;
@@ -735,6 +776,12 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
     const double edges_moved = std::max(moved[p.nodes[0]], moved[p.nodes[1]]) +
                                std::max(moved[p.nodes[2]], moved[p.nodes[3]]);
     if (p.distance - edges_moved > skip_edge) continue;
+    // Separated along the anchor's direction: on a folded brain all but 2%
+    // of the pairs that come here (near edges moving together).
+    if (std::min(along(x, p.nodes[0], p.dir), along(x, p.nodes[1], p.dir)) -
+            std::max(along(x, p.nodes[2], p.dir), along(x, p.nodes[3], p.dir)) >
+        skip_dir_edge)
+      continue;
     const std::size_t k = static_cast<std::size_t>(c);
     const int i = edge_first_[k], e = edge_second_[k];
     const EdgeLaw law = edge_law(x, i, e);

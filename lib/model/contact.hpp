@@ -222,14 +222,22 @@ class Contact {
   // rows unspecified; nothing before the first rebuild, when there are no
   // pairs), and their maximum in moved_max_. Returns moved_scratch_.
   const std::vector<double>& moved_since_anchor(const Points& x) const;
-  // A listed pair with what the skip test of add_forces reads, packed so that
-  // the test scans memory in order: its distance at the anchor and its nodes
+  // A listed pair with what the skip tests of add_forces read, packed so
+  // that they scan memory in order: its distance at the anchor, its nodes
   // (node-triangle: node, then the triangle's three; edge pair: the first
-  // edge's two, then the second's).
+  // edge's two, then the second's) and the unit direction at the anchor
+  // from the second part's closest point to the first's (triangle to node,
+  // second edge to first), or zero where the two touch (distance at most
+  // 1e-6 hc): the axis of the separation test (docs/design.md section 4.7,
+  // "Cost"). Single precision: the test allows for its rounding. 40 bytes.
   struct NearPair {
     double distance;
     int nodes[4];
+    float dir[3];
   };
+  // The direction of NearPair from a difference d of closest points at
+  // distance |d|.
+  void near_direction(const Eigen::Vector3d& d, double distance, float dir[3]) const;
   // Node-triangle pair closer than hc in the reference positions, and its
   // distance there (its rest gap); ordered by (node, tri).
   struct RestPair {
