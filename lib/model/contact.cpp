@@ -149,6 +149,15 @@ double along(const Points& x, int v, const float u[3]) {
          p[2] * static_cast<double>(u[2]);
 }
 
+// The proximity skin hs = max(kSkinSpacings a, kSkinContacts hc): 0.7 a at
+// Tallinen's hc = 0.2 a, where Tallinen lists within 0.6 a. The skin decides
+// only how often the lists are made again, never a force; with the
+// separation test of add_forces the pairs a larger skin adds cost little,
+// and 0.7 a gave the least contact time on a folded 2M-tet brain, the
+// default brain's being flat from 0.6 to 0.7 a (docs/design.md section 4.7,
+// "Skin").
+constexpr double kSkinSpacings = 0.7, kSkinContacts = 3.5;
+
 // hc: the given contact distance, or 0.2 a when it is 0 (Tallinen's).
 double resolved_hc(double a, double contact_distance) {
   return contact_distance > 0.0 ? contact_distance : 0.2 * a;
@@ -163,7 +172,7 @@ Contact::Contact(const Tris& surface_faces, Eigen::Index num_points, double a, d
       num_points_(num_points),
       a_(a),
       bulk_(bulk),
-      hs_(std::max(0.6 * a, 3.0 * resolved_hc(a, contact_distance))),
+      hs_(std::max(kSkinSpacings * a, kSkinContacts * resolved_hc(a, contact_distance))),
       hc_(resolved_hc(a, contact_distance)),
       kc_(stiffness_factor * bulk),
       hemispheres_(hemispheres),
@@ -518,7 +527,7 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
   // a convex combination of its two vertices, so while no surface node has
   // moved more than 0.5 (hs - hc) a pair's distance has changed by at most
   // hs - hc, and every edge pair now closer than the edge gap is in a list
-  // of radius edge_gap + hs - hc (0.5 a at the defaults, not hs = 0.6 a:
+  // of radius edge_gap + hs - hc (0.6 a at the defaults, not hs = 0.7 a:
   // edge pairs act only below 0.5 hc).
   const Eigen::Index ne = edges_.rows();
   std::vector<char> edge_moved(static_cast<std::size_t>(ne), 0);

@@ -30,7 +30,7 @@
 // pairs closer than 0.5 hc in X (fine patches of one sheet) are not listed.
 //
 // Proximity lists (Verlet skin): rebuild(anchor) lists every node-triangle
-// pair closer than hs = 0.6 a at the anchor. While no surface node has moved
+// pair closer than hs = 0.7 a at the anchor. While no surface node has moved
 // more than delta = 0.5 (hs - hc) from the anchor, no point of any triangle
 // has moved more than delta either (it is a convex combination of its
 // vertices), so a pair's distance has changed by at most 2 delta = hs - hc:
@@ -102,7 +102,7 @@ class Contact {
   //   hemispheres = 1) every pair has g = hc and no rest side.
   // stiffness_factor: kc / K (docs/design.md section 4: 10).
   // contact_distance: hc, model units; 0 (the default) is 0.2 a. The
-  //   proximity skin is hs = max(0.6 a, 3 hc).
+  //   proximity skin is hs = max(0.7 a, 3.5 hc).
   // Throws Error naming the problem for out-of-range indices or parameters.
   Contact(const Tris& surface_faces, Eigen::Index num_points, double a, double bulk,
           int hemispheres, int midplane_axis, double midplane_offset, const Points& X_reference,

@@ -360,7 +360,7 @@ TEST(Contact, NeedsRebuildAtStatedDisplacement) {
   EXPECT_EQ(c.anchor().rows(), 0);
   c.rebuild(x);
   EXPECT_EQ(c.anchor(), x);
-  const double delta = 0.5 * (0.6 * a - 0.2 * a);
+  const double delta = 0.5 * (0.7 * a - 0.2 * a);
   EXPECT_DOUBLE_EQ(c.rebuild_distance(), delta);
   Points y = x;
   y.row(3) += Eigen::RowVector3d(10, 0, 0);
@@ -414,7 +414,7 @@ TEST(Contact, ForceLawAndDirection) {
 TEST(Contact, FixedContactDistanceSetsTheLawAndTheSkin) {
   // hc given (model units) instead of 0.2 a: a node 0.3 a above the
   // triangle is outside the default hc and inside hc = 0.4 a, where the force
-  // is kc a^2 (hc - d) / hc; the skin is max(0.6 a, 3 hc). The node's own
+  // is kc a^2 (hc - d) / hc; the skin is max(0.7 a, 3.5 hc). The node's own
   // triangle stands upright in the plane y = 0.3 a, at least 0.42 a from
   // every vertex and edge of the lower one, so only this pair acts.
   const double a = 0.1, K = 5.0, d = 0.3 * a;
@@ -425,7 +425,7 @@ TEST(Contact, FixedContactDistanceSetsTheLawAndTheSkin) {
   f << 0, 1, 2, 3, 4, 5;
   Contact plain(f, 6, a, K, 1, 0, 0.0, Points());
   EXPECT_DOUBLE_EQ(plain.hc(), 0.2 * a);
-  EXPECT_DOUBLE_EQ(plain.hs(), 0.6 * a);
+  EXPECT_DOUBLE_EQ(plain.hs(), 0.7 * a);
   plain.rebuild(x);
   Points F = Points::Zero(6, 3);
   plain.add_forces(x, F);
@@ -433,17 +433,17 @@ TEST(Contact, FixedContactDistanceSetsTheLawAndTheSkin) {
   const double hc = 0.4 * a;
   Contact wide(f, 6, a, K, 1, 0, 0.0, Points(), 10.0, hc);
   EXPECT_DOUBLE_EQ(wide.hc(), hc);
-  EXPECT_DOUBLE_EQ(wide.hs(), 3 * hc);
-  EXPECT_DOUBLE_EQ(wide.rebuild_distance(), 0.5 * (3 * hc - hc));
+  EXPECT_DOUBLE_EQ(wide.hs(), 3.5 * hc);
+  EXPECT_DOUBLE_EQ(wide.rebuild_distance(), 0.5 * (3.5 * hc - hc));
   wide.rebuild(x);
   wide.add_forces(x, F);
   EXPECT_EQ(wide.active_pairs(x), 1u);
   const double mag = 10 * K * a * a * (hc - d) / hc;
   EXPECT_NEAR(F(3, 2), mag, 1e-14 * mag);
   EXPECT_NEAR(F(0, 2), -0.5 * mag, 1e-14 * mag);
-  // A smaller hc keeps the 0.6 a skin.
+  // A smaller hc keeps the 0.7 a skin.
   Contact narrow(f, 6, a, K, 1, 0, 0.0, Points(), 10.0, 0.1 * a);
-  EXPECT_DOUBLE_EQ(narrow.hs(), 0.6 * a);
+  EXPECT_DOUBLE_EQ(narrow.hs(), 0.7 * a);
   EXPECT_THROW(Contact(f, 6, a, K, 1, 0, 0.0, Points(), 10.0, -0.1 * a), Error);
   EXPECT_THROW(Contact(f, 6, a, K, 1, 0, 0.0, Points(), 10.0, std::nan("")), Error);
 }
