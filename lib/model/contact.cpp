@@ -18,6 +18,13 @@ namespace {
 
 // Below this many items a parallel region costs more than it saves.
 constexpr std::ptrdiff_t kMinParallel = 512;
+// The same for the per-step loops of add_forces, whose items mostly cost a
+// skip test of a few nanoseconds: starting a region wakes the sleeping
+// thread (grow's passive waiting), tens of microseconds on this VM. On the
+// folded default brain (34 -> 36 GW, 2 threads) contact took 61 ms with
+// 512, 52 ms with 32768, the same as with no parallel loop at all; the
+// 2M-tet brain's loops stay parallel.
+constexpr std::ptrdiff_t kMinParallelPairs = 32768;
 
 // Bounding boxes of the cells (#C x k vertex ids: faces, k = 3, or edges,
 // k = 2) at positions p (#V x 3) into lo, hi (#C x 3); returns the sum of
@@ -727,7 +734,7 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
   if (pf.size() < nc) pf.resize(nc);
   if (act.size() < std::max(nc, edge_near_.size())) act.resize(std::max(nc, edge_near_.size()));
   const std::ptrdiff_t npc = static_cast<std::ptrdiff_t>(nc);
-#pragma omp parallel for schedule(static) if (npc > kMinParallel)
+#pragma omp parallel for schedule(static) if (npc > kMinParallelPairs)
   for (std::ptrdiff_t c = 0; c < npc; ++c) {
     const NearPair& p = pair_near_[static_cast<std::size_t>(c)];
     act[static_cast<std::size_t>(c)] = 0;
@@ -777,7 +784,7 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
   std::vector<EdgePairForce>& ef = edge_scratch_;
   if (ef.size() < nce) ef.resize(nce);
   const std::ptrdiff_t nec = static_cast<std::ptrdiff_t>(nce);
-#pragma omp parallel for schedule(static) if (nec > kMinParallel)
+#pragma omp parallel for schedule(static) if (nec > kMinParallelPairs)
   for (std::ptrdiff_t c = 0; c < nec; ++c) {
     const NearPair& p = edge_near_[static_cast<std::size_t>(c)];
     act[static_cast<std::size_t>(c)] = 0;
@@ -822,7 +829,7 @@ void Contact::add_forces(const Points& x, Points& f, const double* mass,
   if (hemispheres_ != 2) return;
   const double k_mid = a_ * a_ * bulk_ / hc_;
   const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(surface_nodes_.size());
-#pragma omp parallel for schedule(static) if (ns > kMinParallel)
+#pragma omp parallel for schedule(static) if (ns > kMinParallelPairs)
   for (std::ptrdiff_t i = 0; i < ns; ++i) {
     const int s = side_[static_cast<std::size_t>(i)];
     if (s == 0) continue;
