@@ -640,11 +640,33 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
 }
 
 void Contact::add_forces(const Points& x, Points& f) const {
-  add_forces(x, f, nullptr, 0.0);
+  check_rows(x, "positions");
+  add_forces(x, f, nullptr, 0.0, moved_since_anchor(x));
 }
 
 void Contact::add_forces(const Points& x, Points& f, const std::vector<double>& mass,
                          double reference_mass) const {
+  check_masses(mass, reference_mass);
+  check_rows(x, "positions");
+  add_forces(x, f, mass.data(), reference_mass, moved_since_anchor(x));
+}
+
+void Contact::step_forces(const Points& x, const Points* v, Points& f,
+                          const std::vector<double>& mass, double reference_mass) {
+  check_masses(mass, reference_mass);
+  check_rows(x, "positions");
+  // The movement of every surface node, and the check of needs_rebuild on
+  // its largest square (the same comparison, so the same decision).
+  const std::vector<double>* moved = &moved_since_anchor(x);
+  const double lim = rebuild_distance();
+  if (anchor_.rows() == 0 || moved_max2_ > lim * lim) {
+    update(x, v);
+    moved = &moved_since_anchor(x);
+  }
+  add_forces(x, f, mass.data(), reference_mass, *moved);
+}
+
+void Contact::check_masses(const std::vector<double>& mass, double reference_mass) const {
   if (mass.size() != static_cast<std::size_t>(num_points_))
     throw Error("contact: " + std::to_string(mass.size()) + " node masses, expected " +
                 std::to_string(num_points_));
@@ -653,7 +675,6 @@ void Contact::add_forces(const Points& x, Points& f, const std::vector<double>& 
   for (int n : surface_nodes_)
     if (!(mass[static_cast<std::size_t>(n)] > 0.0))
       throw Error("contact: surface node " + std::to_string(n) + " has no positive mass");
-  add_forces(x, f, mass.data(), reference_mass);
 }
 
 Contact::PairLaw Contact::pair_law(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
@@ -699,11 +720,9 @@ Contact::EdgeLaw Contact::edge_law(const Points& x, int first, int second) const
   return r;
 }
 
-void Contact::add_forces(const Points& x, Points& f, const double* mass,
-                         double reference_mass) const {
-  check_rows(x, "positions");
+void Contact::add_forces(const Points& x, Points& f, const double* mass, double reference_mass,
+                         const std::vector<double>& moved) const {
   check_rows(f, "forces");
-  const std::vector<double>& moved = moved_since_anchor(x);
   const double moved_max = moved_max_;
   const double scale = kc_ * a_ * a_ / hc_;
   // A pair acts only below its contact distance (at most hc for node-triangle
@@ -843,14 +862,23 @@ const std::vector<double>& Contact::moved_since_anchor(const Points& x) const {
   std::vector<double>& moved = moved_scratch_;
   // Only surface rows are read (every pair's nodes are surface nodes).
   moved.resize(static_cast<std::size_t>(num_points_));
-  moved_max_ = 0.0;
+  double max2 = 0.0;
+  moved_max_ = moved_max2_ = 0.0;
   // Without an anchor there are no pairs to skip.
   if (anchor_.rows() != num_points_) return moved;
-  for (int n : surface_nodes_) {
-    const double d = (x.row(n) - anchor_.row(n)).norm();
-    moved[static_cast<std::size_t>(n)] = d;
-    moved_max_ = std::max(moved_max_, d);
+  const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(surface_nodes_.size());
+  // A maximum does not depend on the order of its terms: the same bytes for
+  // any thread count. (A NaN is never the maximum, as it never exceeds the
+  // limit in needs_rebuild.)
+#pragma omp parallel for schedule(static) reduction(max : max2) if (ns > kMinParallelPairs)
+  for (std::ptrdiff_t i = 0; i < ns; ++i) {
+    const int n = surface_nodes_[static_cast<std::size_t>(i)];
+    const double d2 = (x.row(n) - anchor_.row(n)).squaredNorm();
+    moved[static_cast<std::size_t>(n)] = std::sqrt(d2);
+    max2 = std::max(max2, d2);
   }
+  moved_max2_ = max2;
+  moved_max_ = std::sqrt(max2);
   return moved;
 }
 

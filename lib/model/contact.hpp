@@ -35,7 +35,8 @@
 // has moved more than delta either (it is a convex combination of its
 // vertices), so a pair's distance has changed by at most 2 delta = hs - hc:
 // every pair now closer than hc was closer than hs at the anchor and is in
-// the list. Call needs_rebuild(x) before every add_forces(x). The anchor
+// the list. Call needs_rebuild(x) before every add_forces(x) (step_forces
+// does both, and the update). The anchor
 // is per node: update(x) re-anchors only the nodes that moved and re-lists
 // their pairs (a folding brain moves a few nodes far and the rest little),
 // leaving the lists those of rebuild() at the anchors (docs/design.md
@@ -153,6 +154,14 @@ class Contact {
   // mass: #V node masses (rho Vn0, positive on surface nodes); reference_mass > 0.
   void add_forces(const Points& x, Points& f, const std::vector<double>& mass,
                   double reference_mass) const;
+  // A force evaluation of a time step: update(x, v) if there is no anchor
+  // or needs_rebuild(x), then add_forces(x, f, mass, reference_mass), with
+  // the same results (v may be null, as for update). The surface nodes'
+  // movement, which the check and the skip tests of add_forces both need,
+  // is computed once when no update is due (one pass over the surface
+  // instead of two).
+  void step_forces(const Points& x, const Points* v, Points& f, const std::vector<double>& mass,
+                   double reference_mass);
   // Node-triangle pairs in the proximity lists.
   std::size_t pairs() const { return pair_node_.size(); }
   // Pairs currently closer than hc (whether loaded or not).
@@ -216,11 +225,15 @@ class Contact {
   void relist_node_pairs(const Points& anchor, const std::vector<char>& is_moved,
                          const std::vector<int>& moved);
   void relist_edge_pairs(const Points& anchor, const std::vector<char>& is_moved);
-  void add_forces(const Points& x, Points& f, const double* mass, double reference_mass) const;
+  // moved: moved_since_anchor(x), computed by the caller.
+  void add_forces(const Points& x, Points& f, const double* mass, double reference_mass,
+                  const std::vector<double>& moved) const;
+  void check_masses(const std::vector<double>& mass, double reference_mass) const;
   void check_rows(const Points& m, const char* what) const;
   // #V: distance of each surface node of x from its anchor position (other
   // rows unspecified; nothing before the first rebuild, when there are no
-  // pairs), and their maximum in moved_max_. Returns moved_scratch_.
+  // pairs), and their maximum in moved_max_, its square in moved_max2_
+  // (the check of needs_rebuild). Returns moved_scratch_.
   const std::vector<double>& moved_since_anchor(const Points& x) const;
   // A listed pair with what the skip tests of add_forces read, packed so
   // that they scan memory in order: its distance at the anchor, its nodes
@@ -279,7 +292,7 @@ class Contact {
   mutable std::vector<PairForce> pair_scratch_;
   mutable std::vector<EdgePairForce> edge_scratch_;
   mutable std::vector<double> moved_scratch_;
-  mutable double moved_max_ = 0.0;
+  mutable double moved_max_ = 0.0, moved_max2_ = 0.0;
   mutable std::vector<int> hit_scratch_;
   mutable std::vector<char> active_scratch_;  // per pair: its result written
   // The boxes at the anchors of the surface triangles (tri_boxes_) and

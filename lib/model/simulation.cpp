@@ -123,14 +123,15 @@ long Simulation::compute_forces(double t, double* energy) {
     fail("inverted elements (det <= 0)", static_cast<double>(inverted), inv_limit);
   if (contact_) {
     const auto t0 = std::chrono::steady_clock::now();
-    // Only the nodes that moved are re-anchored and their pairs re-listed
-    // (the lists stay those of a full rebuild at the anchors).
-    if (contact_->anchor().rows() == 0 || contact_->needs_rebuild(x_)) contact_->update(x_, &v_);
-    // Node masses at t bound every pair's stiffness (docs/design.md section 4.7).
+    // Node masses at t bound every pair's stiffness (docs/design.md section
+    // 4.7); only the surface nodes' are read.
     const std::vector<double>& vn = body_.nodal_volume0();
     mass_.resize(vn.size());
-    for (std::size_t i = 0; i < vn.size(); ++i) mass_[i] = p_.density * vn[i];
-    contact_->add_forces(x_, f_, mass_, kContactReferenceVolume * p_.density * a_ * a_ * a_);
+    for (int n : contact_->surface_nodes())
+      mass_[static_cast<std::size_t>(n)] = p_.density * vn[static_cast<std::size_t>(n)];
+    // Only the nodes that moved are re-anchored and their pairs re-listed
+    // (the lists stay those of a full rebuild at the anchors).
+    contact_->step_forces(x_, &v_, f_, mass_, kContactReferenceVolume * p_.density * a_ * a_ * a_);
     contact_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return inverted;

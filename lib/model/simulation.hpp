@@ -160,7 +160,8 @@ class Simulation {
   std::unique_ptr<Contact> contact_;
   double contact_wall_s_ = 0.0;  // contact_counts().wall_s
   std::vector<double> ke_;
-  std::vector<double> mass_;  // #V node masses rho Vn0(t), for the contact stiffness bound
+  std::vector<double>
+      mass_;  // #V: rho Vn0(t) on surface nodes (0 elsewhere), for the contact stiffness bound
   int max_level_ = kMaxSubstepLevel;
   double bound_ref_ = 0;  // refusal bound of the reference mesh, computed when first needed
   TetStabilityScratch stability_scratch_;  // deformed_bound_ratio's working arrays

@@ -1202,6 +1202,52 @@ TEST(Contact, UpdateListsWhatAFullRebuildAtItsAnchorsLists) {
 // a random walk (velocity = their last step) are seldom led, so they are
 // re-anchored hardly more often than without velocities (3986 against
 // 3801; 4392 with a 60-degree gate).
+// step_forces (grow's call) is the check, the update and the mass-scaled
+// forces called one by one, to the bit: on sheets of more than 32768
+// surface nodes (so the movement pass runs in parallel on two threads),
+// along a walk with velocities that triggers partial updates and a full
+// rebuild, for 1 and 2 threads.
+TEST(Contact, StepForcesIsTheCheckTheUpdateAndTheForces) {
+  const MassedSheets s = massed_sheets(130, 9u);
+  ASSERT_GT(s.x.rows(), 32768);
+  std::vector<Points> first;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Contact stepped = sheet_contact(s), apart = sheet_contact(s);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Points x = s.x, v = Points::Zero(x.rows(), 3);
+    const double step = 0.05 * stepped.rebuild_distance();
+    std::vector<Points> forces;
+    for (int k = 0; k < 12; ++k) {
+      const bool all_fast = k == 8;
+      for (Eigen::Index i = 0; i < x.rows(); ++i) {
+        const double speed = all_fast ? 30.0 : (i % 16 == 0 ? 6.0 : 0.05);
+        for (int d = 0; d < 3; ++d) v(i, d) = speed * step * u(rng);
+      }
+      x += v;
+      Points F1 = Points::Zero(x.rows(), 3), F2 = F1;
+      stepped.step_forces(x, &v, F1, s.mass, s.m_ref);
+      if (apart.anchor().rows() == 0 || apart.needs_rebuild(x)) apart.update(x, &v);
+      apart.add_forces(x, F2, s.mass, s.m_ref);
+      ASSERT_EQ(0, std::memcmp(F1.data(), F2.data(), sizeof(double) * F1.size())) << "step " << k;
+      ASSERT_TRUE(stepped.anchor() == apart.anchor()) << "step " << k;
+      forces.push_back(F1);
+    }
+    EXPECT_EQ(stepped.updates(), apart.updates());
+    EXPECT_EQ(stepped.rebuilds(), apart.rebuilds());
+    EXPECT_GE(stepped.updates(), 2u);
+    EXPECT_GE(stepped.rebuilds(), 2u);  // the first anchor and the all-fast step
+    EXPECT_GT(max_abs(forces.back()), 0.0);
+    if (threads == 1)
+      first = forces;
+    else
+      for (std::size_t k = 0; k < forces.size(); ++k)
+        EXPECT_TRUE(forces[k] == first[k]) << "step " << k << ": 2 threads differ from 1";
+  }
+  omp_set_num_threads(omp_get_num_procs());
+}
+
 TEST(Contact, UpdateAnchorsAheadAlongTheMotion) {
   const TwoSheets s = two_sheets(16, 7);
   const Eigen::Index nv = s.x.rows(), upper = 16 * 16;
