@@ -269,6 +269,12 @@ void Contact::find_rest_pairs() {
   std::sort(rest_edge_pairs_.begin(), rest_edge_pairs_.end());
 }
 
+float Contact::float_below(double d) {
+  float f = static_cast<float>(d);
+  if (static_cast<double>(f) > d) f = std::nextafter(f, 0.0f);
+  return f;
+}
+
 void Contact::near_direction(const Eigen::Vector3d& d, double distance, float dir[3]) const {
   const bool apart = distance > 1e-6 * hc_;
   for (int k = 0; k < 3; ++k) dir[k] = apart ? static_cast<float>(d[k] / distance) : 0.0f;
@@ -516,7 +522,7 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
         const auto it =
             std::lower_bound(rest_pairs_.begin(), rest_pairs_.end(), RestPair{q.node, q.tri, 0.0});
         if (it != rest_pairs_.end() && it->node == q.node && it->tri == q.tri) g = it->distance;
-        near.push_back({q.found->distance,
+        near.push_back({float_below(q.found->distance),
                         {q.node, faces_(q.tri, 0), faces_(q.tri, 1), faces_(q.tri, 2)},
                         {q.found->dir[0], q.found->dir[1], q.found->dir[2]}});
         node.push_back(q.node);
@@ -628,7 +634,7 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
       [&](std::size_t f) {
         const Fresh& q = fresh[f];
         near.push_back(
-            {q.distance,
+            {float_below(q.distance),
              {edges_(q.first, 0), edges_(q.first, 1), edges_(q.second, 0), edges_(q.second, 1)},
              {q.dir[0], q.dir[1], q.dir[2]}});
         first.push_back(q.first);

@@ -242,12 +242,16 @@ class Contact {
   // from the second part's closest point to the first's (triangle to node,
   // second edge to first), or zero where the two touch (distance at most
   // 1e-6 hc): the axis of the separation test (docs/design.md section 4.7,
-  // "Cost"). Single precision: the test allows for its rounding. 40 bytes.
+  // "Cost"). Single precision, 32 bytes: the distance rounded down (so
+  // the tests that subtract movements from it stay on the safe side), the
+  // direction's rounding allowed for by its test.
   struct NearPair {
-    double distance;
+    float distance;
     int nodes[4];
     float dir[3];
   };
+  // d >= 0 rounded to a float no larger than d.
+  static float float_below(double d);
   // The direction of NearPair from a difference d of closest points at
   // distance |d|.
   void near_direction(const Eigen::Vector3d& d, double distance, float dir[3]) const;
