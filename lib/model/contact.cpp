@@ -1,7 +1,10 @@
 #include "model/contact.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <string>
 #include <utility>
 #include <vector>
@@ -280,6 +283,34 @@ void Contact::near_direction(const Eigen::Vector3d& d, double distance, float di
   for (int k = 0; k < 3; ++k) dir[k] = apart ? static_cast<float>(d[k] / distance) : 0.0f;
 }
 
+void Contact::relist(const std::vector<char>& is_moved, const std::vector<int>& moved) {
+  // The two kinds of pair share nothing they write (the node-triangle side
+  // its triangle boxes and pair arrays, the edge side its edge boxes and
+  // edge pairs), so on two threads each side runs on one, and the serial
+  // parts of one (grid construction, sorting, merging) overlap the other's
+  // (docs/design.md section 4.7, "Cost"); the loops inside them then run on
+  // their side's thread alone. Each side's lists do not depend on the thread
+  // that made them. An exception leaves its side and is rethrown here.
+  std::exception_ptr error[2];
+#pragma omp parallel sections num_threads(2) if (omp_get_max_threads() > 1)
+  {
+#pragma omp section
+    try {
+      relist_node_pairs(anchor_, is_moved, moved);
+    } catch (...) {
+      error[0] = std::current_exception();
+    }
+#pragma omp section
+    try {
+      relist_edge_pairs(anchor_, is_moved);
+    } catch (...) {
+      error[1] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : error)
+    if (e) std::rethrow_exception(e);
+}
+
 void Contact::check_rows(const Points& m, const char* what) const {
   if (m.rows() != num_points_)
     throw Error(std::string("contact: ") + what + " has " + std::to_string(m.rows()) +
@@ -311,8 +342,7 @@ void Contact::rebuild(const Points& anchor) {
   pair_near_.clear();
   edge_near_.clear();
   anchor_ = anchor;
-  relist_node_pairs(anchor_, is_moved, surface_nodes_);
-  relist_edge_pairs(anchor_, is_moved);
+  relist(is_moved, surface_nodes_);
   reanchored_ += surface_nodes_.size();
   ++rebuilds_;
 }
@@ -364,8 +394,7 @@ void Contact::update(const Points& x, const Points* v) {
     return;
   }
   for (int n : moved) anchor_.row(n) = led(n);
-  relist_node_pairs(anchor_, is_moved, moved);
-  relist_edge_pairs(anchor_, is_moved);
+  relist(is_moved, moved);
   reanchored_ += moved.size();
   ++updates_;
 }

@@ -225,6 +225,8 @@ class Contact {
   void relist_node_pairs(const Points& anchor, const std::vector<char>& is_moved,
                          const std::vector<int>& moved);
   void relist_edge_pairs(const Points& anchor, const std::vector<char>& is_moved);
+  // Both of the above at anchor_, side by side on two threads.
+  void relist(const std::vector<char>& is_moved, const std::vector<int>& moved);
   // moved: moved_since_anchor(x), computed by the caller.
   void add_forces(const Points& x, Points& f, const double* mass, double reference_mass,
                   const std::vector<double>& moved) const;
