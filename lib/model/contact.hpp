@@ -117,7 +117,7 @@ class Contact {
   void rebuild(const Points& anchor);
   // Re-anchors only the surface nodes of x (#V x 3) that are more than
   // reanchor_distance() from their anchors (all of them, in a full
-  // rebuild, when more than a fifth did) and lists again every pair one of
+  // rebuild, when more than 15% did) and lists again every pair one of
   // them belongs to (as the node, a triangle's vertex or an edge's end);
   // the other pairs keep their anchor distances. A node is anchored at x,
   // or, given velocities v (#V x 3) and a velocity within 26 degrees of its
