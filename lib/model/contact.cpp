@@ -286,21 +286,23 @@ void Contact::near_direction(const Eigen::Vector3d& d, double distance, float di
 void Contact::relist(const std::vector<char>& is_moved, const std::vector<int>& moved) {
   // The two kinds of pair share nothing they write (the node-triangle side
   // its triangle boxes and pair arrays, the edge side its edge boxes and
-  // edge pairs), so on two threads each side runs on one, and the serial
-  // parts of one (grid construction, sorting, merging) overlap the other's
-  // (docs/design.md section 4.7, "Cost"); the loops inside them then run on
-  // their side's thread alone. Each side's lists do not depend on the thread
-  // that made them. An exception leaves its side and is rethrown here.
+  // edge pairs), so each side is a task, and their loops are task loops:
+  // the serial parts of one side (grid construction, sorting, merging)
+  // overlap the other's work, and a thread done with its side takes up the
+  // other's loop (docs/design.md section 4.7, "Cost"). Each loop writes per
+  // item or per chunk and the lists are sorted after, so they do not depend
+  // on the threads. An exception leaves its side and is rethrown here.
   std::exception_ptr error[2];
-#pragma omp parallel sections num_threads(2) if (omp_get_max_threads() > 1)
+#pragma omp parallel if (omp_get_max_threads() > 1)
+#pragma omp single
   {
-#pragma omp section
+#pragma omp task default(shared)
     try {
       relist_node_pairs(anchor_, is_moved, moved);
     } catch (...) {
       error[0] = std::current_exception();
     }
-#pragma omp section
+#pragma omp task default(shared)
     try {
       relist_edge_pairs(anchor_, is_moved);
     } catch (...) {
@@ -474,7 +476,7 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
   {
     const SpatialHash grid(lo, hi, cell);
     const std::ptrdiff_t nm = static_cast<std::ptrdiff_t>(moved.size());
-#pragma omp parallel for schedule(dynamic, 64) if (nm > kMinParallel)
+#pragma omp taskloop default(shared) grainsize(64) if (nm > kMinParallel)
     for (std::ptrdiff_t i = 0; i < nm; ++i) {
       const int node = moved[static_cast<std::size_t>(i)];
       const Eigen::RowVector3d p = anchor.row(node);
@@ -493,7 +495,7 @@ void Contact::relist_node_pairs(const Points& anchor, const std::vector<char>& i
       plo.row(static_cast<Eigen::Index>(k)) = anchor.row(still[k]);
     const SpatialHash points(plo, plo, cell);
     const std::ptrdiff_t nt = static_cast<std::ptrdiff_t>(moved_tris.size());
-#pragma omp parallel for schedule(dynamic, 64) if (nt > kMinParallel)
+#pragma omp taskloop default(shared) grainsize(64) if (nt > kMinParallel)
     for (std::ptrdiff_t i = 0; i < nt; ++i) {
       const int t = moved_tris[static_cast<std::size_t>(i)];
       auto& out = by_tri[static_cast<std::size_t>(i)];
@@ -626,18 +628,20 @@ void Contact::relist_edge_pairs(const Points& anchor, const std::vector<char>& i
     near_direction(c.p1 - c.p2, c.distance, q.dir);
     out.push_back(q);
   };
-  std::vector<Fresh> fresh;
+  // Cells in chunks of kJoinChunk, a task each, its pairs in its own list.
+  constexpr std::ptrdiff_t kJoinChunk = 64;
   const std::ptrdiff_t nk = static_cast<std::ptrdiff_t>(grid.occupied_cells());
-#pragma omp parallel if (nk > kMinParallel)
-  {
-    std::vector<Fresh> mine;
-#pragma omp for schedule(dynamic, 64) nowait
-    for (std::ptrdiff_t k = 0; k < nk; ++k)
+  const std::ptrdiff_t nchunks = (nk + kJoinChunk - 1) / kJoinChunk;
+  std::vector<std::vector<Fresh>> found(static_cast<std::size_t>(nchunks));
+#pragma omp taskloop default(shared) grainsize(1) if (nk > kMinParallel)
+  for (std::ptrdiff_t c = 0; c < nchunks; ++c) {
+    std::vector<Fresh>& mine = found[static_cast<std::size_t>(c)];
+    for (std::ptrdiff_t k = c * kJoinChunk; k < std::min(nk, (c + 1) * kJoinChunk); ++k)
       grid.cell_pairs(static_cast<std::size_t>(k), selected,
                       [&](int i, int e) { test(i, e, mine); });
-#pragma omp critical
-    fresh.insert(fresh.end(), mine.begin(), mine.end());
   }
+  std::vector<Fresh> fresh;
+  for (const std::vector<Fresh>& f : found) fresh.insert(fresh.end(), f.begin(), f.end());
   std::sort(fresh.begin(), fresh.end());
 
   const std::size_t np = edge_first_.size();
