@@ -151,6 +151,13 @@ Eigen::Vector3d row3(const Points& x, int i) {
 // above the contact distance along the exact unit direction.
 constexpr double kDirectionSlack = 1e-6;
 
+// d >= 0 rounded to a float no larger than d (NearPair's distance).
+float float_below(double d) {
+  float f = static_cast<float>(d);
+  if (static_cast<double>(f) > d) f = std::nextafter(f, 0.0f);
+  return f;
+}
+
 // x_v . u for point v of x (#V x 3, row-major) and the single-precision
 // direction u.
 double along(const Points& x, int v, const float u[3]) {
@@ -272,12 +279,6 @@ void Contact::find_rest_pairs() {
   std::sort(rest_edge_pairs_.begin(), rest_edge_pairs_.end());
 }
 
-float Contact::float_below(double d) {
-  float f = static_cast<float>(d);
-  if (static_cast<double>(f) > d) f = std::nextafter(f, 0.0f);
-  return f;
-}
-
 void Contact::near_direction(const Eigen::Vector3d& d, double distance, float dir[3]) const {
   const bool apart = distance > 1e-6 * hc_;
   for (int k = 0; k < 3; ++k) dir[k] = apart ? static_cast<float>(d[k] / distance) : 0.0f;
@@ -322,10 +323,8 @@ void Contact::check_rows(const Points& m, const char* what) const {
 bool Contact::needs_rebuild(const Points& x) const {
   if (anchor_.rows() == 0) return true;
   check_rows(x, "positions");
-  const double lim2 = rebuild_distance() * rebuild_distance();
-  for (int n : surface_nodes_)
-    if ((x.row(n) - anchor_.row(n)).squaredNorm() > lim2) return true;
-  return false;
+  moved_since_anchor(x);
+  return moved_max2_ > rebuild_distance() * rebuild_distance();
 }
 
 void Contact::rebuild(const Points& anchor) {
@@ -694,15 +693,13 @@ void Contact::step_forces(const Points& x, const Points* v, Points& f,
                           const std::vector<double>& mass, double reference_mass) {
   check_masses(mass, reference_mass);
   check_rows(x, "positions");
-  // The movement of every surface node, and the check of needs_rebuild on
-  // its largest square (the same comparison, so the same decision).
-  const std::vector<double>* moved = &moved_since_anchor(x);
-  const double lim = rebuild_distance();
-  if (anchor_.rows() == 0 || moved_max2_ > lim * lim) {
+  // needs_rebuild leaves the surface's movement in moved_scratch_ for the
+  // skip tests; only an update makes it stale.
+  if (needs_rebuild(x)) {
     update(x, v);
-    moved = &moved_since_anchor(x);
+    moved_since_anchor(x);
   }
-  add_forces(x, f, mass.data(), reference_mass, *moved);
+  add_forces(x, f, mass.data(), reference_mass, moved_scratch_);
 }
 
 void Contact::check_masses(const std::vector<double>& mass, double reference_mass) const {
@@ -762,7 +759,7 @@ Contact::EdgeLaw Contact::edge_law(const Points& x, int first, int second) const
 void Contact::add_forces(const Points& x, Points& f, const double* mass, double reference_mass,
                          const std::vector<double>& moved) const {
   check_rows(f, "forces");
-  const double moved_max = moved_max_;
+  const double moved_max = std::sqrt(moved_max2_);
   const double scale = kc_ * a_ * a_ / hc_;
   // A pair acts only below its contact distance (at most hc for node-triangle
   // pairs, edge_gap() for edge pairs). Its distance now is at least its
@@ -902,13 +899,13 @@ const std::vector<double>& Contact::moved_since_anchor(const Points& x) const {
   // Only surface rows are read (every pair's nodes are surface nodes).
   moved.resize(static_cast<std::size_t>(num_points_));
   double max2 = 0.0;
-  moved_max_ = moved_max2_ = 0.0;
+  moved_max2_ = 0.0;
   // Without an anchor there are no pairs to skip.
   if (anchor_.rows() != num_points_) return moved;
   const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(surface_nodes_.size());
   // A maximum does not depend on the order of its terms: the same bytes for
-  // any thread count. (A NaN is never the maximum, as it never exceeds the
-  // limit in needs_rebuild.)
+  // any thread count. (A NaN is never the maximum: a non-finite position
+  // does not call for a rebuild, and the blow-up check reports it.)
 #pragma omp parallel for schedule(static) reduction(max : max2) if (ns > kMinParallelPairs)
   for (std::ptrdiff_t i = 0; i < ns; ++i) {
     const int n = surface_nodes_[static_cast<std::size_t>(i)];
@@ -917,7 +914,6 @@ const std::vector<double>& Contact::moved_since_anchor(const Points& x) const {
     max2 = std::max(max2, d2);
   }
   moved_max2_ = max2;
-  moved_max_ = std::sqrt(max2);
   return moved;
 }
 

@@ -110,7 +110,9 @@ class Contact {
           double stiffness_factor = 10.0, double contact_distance = 0.0);
 
   // True if there is no anchor yet or any surface node of x (#V x 3) is more
-  // than 0.5 (hs - hc) from its anchor position.
+  // than 0.5 (hs - hc) from its anchor position. Computes every surface
+  // node's movement into the scratch that add_forces reads, so it is not
+  // to be called concurrently with add_forces on one Contact.
   bool needs_rebuild(const Points& x) const;
   // Builds the proximity lists at anchor (#V x 3; only surface rows are read,
   // all rows are kept). Throws Error on a non-finite surface position.
@@ -234,8 +236,8 @@ class Contact {
   void check_rows(const Points& m, const char* what) const;
   // #V: distance of each surface node of x from its anchor position (other
   // rows unspecified; nothing before the first rebuild, when there are no
-  // pairs), and their maximum in moved_max_, its square in moved_max2_
-  // (the check of needs_rebuild). Returns moved_scratch_.
+  // pairs), and the largest square of them in moved_max2_ (the check of
+  // needs_rebuild, which leaves them there). Returns moved_scratch_.
   const std::vector<double>& moved_since_anchor(const Points& x) const;
   // A listed pair with what the skip tests of add_forces read, packed so
   // that they scan memory in order: its distance at the anchor, its nodes
@@ -252,8 +254,6 @@ class Contact {
     int nodes[4];
     float dir[3];
   };
-  // d >= 0 rounded to a float no larger than d.
-  static float float_below(double d);
   // The direction of NearPair from a difference d of closest points at
   // distance |d|.
   void near_direction(const Eigen::Vector3d& d, double distance, float dir[3]) const;
@@ -298,7 +298,7 @@ class Contact {
   mutable std::vector<PairForce> pair_scratch_;
   mutable std::vector<EdgePairForce> edge_scratch_;
   mutable std::vector<double> moved_scratch_;
-  mutable double moved_max_ = 0.0, moved_max2_ = 0.0;
+  mutable double moved_max2_ = 0.0;
   mutable std::vector<int> hit_scratch_;
   mutable std::vector<char> active_scratch_;  // per pair: its result written
   // The boxes at the anchors of the surface triangles (tri_boxes_) and
