@@ -1193,15 +1193,6 @@ TEST(Contact, UpdateListsWhatAFullRebuildAtItsAnchorsLists) {
   omp_set_num_threads(omp_get_num_procs());
 }
 
-// update(x, v) anchors a moved node whose velocity follows its movement
-// since its last anchor (within 26 degrees) ahead of it along that movement
-// (at most 0.75 reanchor_distance()): a sheet sliding steadily is then due for a new list
-// every 1.375 rebuild distances of travel instead of every one, while every
-// node stays within reanchor_distance() of its anchor and the forces stay
-// those of a contact rebuilt at the current positions, to the bit. Nodes on
-// a random walk (velocity = their last step) are seldom led, so they are
-// re-anchored hardly more often than without velocities (3986 against
-// 3801; 4392 with a 60-degree gate).
 // step_forces (grow's call) is the check, the update and the mass-scaled
 // forces called one by one, to the bit: on sheets of more than 32768
 // surface nodes (so the movement pass runs in parallel on two threads),
@@ -1248,6 +1239,15 @@ TEST(Contact, StepForcesIsTheCheckTheUpdateAndTheForces) {
   omp_set_num_threads(omp_get_num_procs());
 }
 
+// update(x, v) anchors a moved node whose velocity follows its movement
+// since its last anchor (within 26 degrees) ahead of it along that movement
+// (at most 0.75 reanchor_distance()): a sheet sliding steadily is then due for a new list
+// every 1.375 rebuild distances of travel instead of every one, while every
+// node stays within reanchor_distance() of its anchor and the forces stay
+// those of a contact rebuilt at the current positions, to the bit. Nodes on
+// a random walk (velocity = their last step) are seldom led, so they are
+// re-anchored hardly more often than without velocities (3986 against
+// 3801; 4392 with a 60-degree gate).
 TEST(Contact, UpdateAnchorsAheadAlongTheMotion) {
   const TwoSheets s = two_sheets(16, 7);
   const Eigen::Index nv = s.x.rows(), upper = 16 * 16;
